@@ -130,6 +130,7 @@ impl Reproduction for Case {
                 y_label: "contact time t_f (R/c)".into(),
                 log_x: true,
                 series: vec![],
+                ..Default::default()
             },
             ..Default::default()
         };
@@ -269,7 +270,7 @@ fn prefactor_fit(p: &Plan, main: &[&RunResult], out: &mut Outcome) {
     let xs: Vec<f64> = (0..=40).map(|i| lo * (hi / lo).powf(f64::from(i) / 40.0)).collect();
     for (name, amp) in [(format!("Eq. 1.11 × {a:.3} (fit)"), a), ("Eq. 1.11 (A = 1)".to_string(), 1.0)] {
         let y = xs.iter().map(|x| model.eval(x, &[amp])).collect();
-        out.curves.push(Curve { name, x: xs.clone(), y });
+        out.curves.push(Curve::line(name, xs.clone(), y));
     }
 }
 

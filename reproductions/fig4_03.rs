@@ -120,6 +120,7 @@ impl Reproduction for Case {
                 y_label: "E / k and ν".into(),
                 log_x: false,
                 series: vec!["E/k per load".into(), "nu per load".into()],
+                ..Default::default()
             },
             ..Default::default()
         };
@@ -142,11 +143,7 @@ impl Reproduction for Case {
         if let Some(nu) = reference.ok().and_then(|r| r.entries.get("poisson").and_then(|e| e.value)) {
             let lo = p.loads.iter().copied().fold(f64::MAX, f64::min);
             let hi = p.loads.iter().copied().fold(f64::MIN, f64::max);
-            out.curves.push(crate::harness::Curve {
-                name: format!("dissertation ν = {nu}"),
-                x: vec![lo, hi],
-                y: vec![nu, nu],
-            });
+            out.curves.push(crate::harness::Curve::line(format!("dissertation ν = {nu}"), vec![lo, hi], vec![nu, nu]));
         }
         let series = |name: &str, q: &str, points| Series { name: name.into(), quantity: q.into(), points };
         out.series.push(series("E per load", "E (m c²/R²)", e_pts));

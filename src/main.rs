@@ -539,8 +539,8 @@ fn dispatch(cmd: Command) -> Res<()> {
         Command::Scene { file, json, impactor } => {
             let spec = SceneSpec::from_json(&read_text(&file)?).map_err(|e| format!("{}: {e}", file.display()))?;
             let start = Instant::now();
-            let job = Job::Impact { scene: Box::new(spec), impactor, record_every: 1000 };
-            let o = job.run()?;
+            let job = Job::Impact { scene: Box::new(spec), impactor, record_every: 1000, positions: false };
+            let (o, _) = job.run()?;
             let v = serde_json::json!({
                 "e": o.get("e"), "beta": o.get("beta"), "mu": o.get("mu"),
                 "contact_time": o.get("t_contact"), "energy_error": o.get("energy_error"),

@@ -15,7 +15,7 @@
 //! A stale file is overwritten. Every write goes to a temporary file in the same directory
 //! and is renamed into place, so an interrupted write leaves no half-written file.
 
-use super::{CaseResult, Fidelity, HarnessError, Observables, RunConfig, RunResult, RunSpec};
+use super::{Arrays, CaseResult, Fidelity, HarnessError, Observables, RunConfig, RunResult, RunSpec};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -43,6 +43,9 @@ pub struct RunRecord {
     pub observables: Option<Observables>,
     /// Why it failed, if it did.
     pub error: Option<String>,
+    /// The run's arrays (traces, positions), if its job records any.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub arrays: Arrays,
     /// Wall time of the run, s.
     pub wall_s: f64,
 }
@@ -138,10 +141,13 @@ impl Cache {
                 (_, Some(e)) => Err(e),
                 (None, None) => Err("cached run holds neither observables nor an error".into()),
             };
-            return RunResult { spec, result, wall_s: rec.wall_s, cached: true };
+            return RunResult { spec, result, arrays: rec.arrays, wall_s: rec.wall_s, cached: true };
         }
         let start = Instant::now();
-        let result = spec.job.run().map_err(|e| e.to_string());
+        let (result, arrays) = match spec.job.run() {
+            Ok((o, a)) => (Ok(o), a),
+            Err(e) => (Err(e.to_string()), Arrays::new()),
+        };
         let wall_s = start.elapsed().as_secs_f64();
         if let Some(path) = self.run_path(id, cfg, &spec.label) {
             let rec = RunRecord {
@@ -154,6 +160,7 @@ impl Cache {
                 coords: spec.coords.clone(),
                 observables: result.as_ref().ok().cloned(),
                 error: result.as_ref().err().cloned(),
+                arrays: arrays.clone(),
                 wall_s,
             };
             let text = serde_json::to_string_pretty(&rec).expect("records serialise");
@@ -161,7 +168,7 @@ impl Cache {
                 eprintln!("warning: result not cached: {e}");
             }
         }
-        RunResult { spec, result, wall_s, cached: false }
+        RunResult { spec, result, arrays, wall_s, cached: false }
     }
 
     fn case_path(&self, id: &str, fidelity: Fidelity) -> Option<PathBuf> {

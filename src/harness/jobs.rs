@@ -2,12 +2,15 @@
 //! job into numbers lives here (under the simulator hash of the cache key), not in the
 //! reproductions, so that a cached run is invalidated whenever that code changes.
 
-use super::Observables;
+use super::{Arrays, Observables};
 use crate::error::SimError;
 use crate::forces::SpringLaw;
+use crate::modal::{CompressionRun, ImpactRun, ModalSystem, ModelB, TracePoint};
 use crate::scene::{run_impact, ImpactRecord, RunOptions, SceneSpec};
 use crate::statics::band::{moduli, BandTest, Protocol};
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
 /// One run's work.
@@ -23,6 +26,35 @@ pub enum Job {
         /// Trace recording interval in steps (the contact time is found from every step's
         /// force regardless).
         record_every: u64,
+        /// Also record the impactor's initial and final positions (arrays `x_initial`,
+        /// `y_initial`, `x_final`, `y_final`, R) and count its changed nearest neighbours
+        /// (observables `neighbours_broken`, `neighbours_formed`, [`crate::measure::topology`],
+        /// cutoff 1.3 × the lattice spacing): the plastic rearrangement of Fig 2.10.
+        #[serde(default)]
+        positions: bool,
+    },
+    /// A normal impact of model B (Ch. 2.1.2) on the potential wall, reduced by
+    /// [`modal_impact_observables`].
+    ModalImpact {
+        /// The model and its numerics.
+        model: ModelB,
+        /// The impact (speed, temperature and thermal sample, stop rule).
+        run: ImpactRun,
+        /// Keep at most this many trace points as arrays (`t`, `y0`, `v0`, `h`, `h_disk`,
+        /// `f_tot`, `e_internal`; evenly strided over the run); 0 = no arrays.
+        #[serde(default)]
+        trace_points: usize,
+    },
+    /// Model B at rest on the wall under a uniform field (Fig 2.4), reduced by
+    /// [`modal_compression_observables`].
+    ModalCompression {
+        /// The model and its numerics.
+        model: ModelB,
+        /// The field, duration and thermal sample.
+        run: CompressionRun,
+        /// Keep at most this many trace points as arrays (as for `modal_impact`); 0 = none.
+        #[serde(default)]
+        trace_points: usize,
     },
     /// A random band stretched to static equilibrium (Ch. 4.1, Fig. 4.3), reduced by
     /// [`band_observables`].
@@ -61,22 +93,159 @@ pub struct BandStretch {
 impl Job {
     /// An impact of the body named `disk` with a sparse trace.
     pub fn impact(scene: SceneSpec) -> Self {
-        Job::Impact { scene: Box::new(scene), impactor: "disk".into(), record_every: 1000 }
+        Job::Impact { scene: Box::new(scene), impactor: "disk".into(), record_every: 1000, positions: false }
     }
 
-    /// Runs the job (on the calling thread).
-    pub fn run(&self) -> Result<Observables, SimError> {
+    /// An impact of the body named `disk` that also records its initial and final positions
+    /// and counts its changed neighbours (Fig 2.10).
+    pub fn impact_with_positions(scene: SceneSpec) -> Self {
+        Job::Impact { scene: Box::new(scene), impactor: "disk".into(), record_every: 1000, positions: true }
+    }
+
+    /// A model-B impact without trace arrays.
+    pub fn modal_impact(model: ModelB, run: ImpactRun) -> Self {
+        Job::ModalImpact { model, run, trace_points: 0 }
+    }
+
+    /// Runs the job (on the calling thread): its scalar observables and its arrays.
+    pub fn run(&self) -> Result<(Observables, Arrays), SimError> {
         match self {
-            Job::Impact { scene, impactor, record_every } => {
+            Job::Impact { scene, impactor, record_every, positions } => {
                 scene.validate()?;
                 let mut sim = scene.build()?;
-                let options = RunOptions { record_every: (*record_every).max(1), ..Default::default() };
+                let options =
+                    RunOptions { record_every: (*record_every).max(1), snapshot_every: 0, snapshots: *positions };
                 let rec = run_impact(&mut sim, impactor, &scene.stop, options)?;
-                Ok(impact_observables(&rec, sim.state.len()))
+                let mut o = impact_observables(&rec, sim.state.len());
+                let mut arrays = Arrays::new();
+                if *positions {
+                    positions_and_topology(&sim, impactor, &rec, &mut o, &mut arrays)?;
+                }
+                Ok((o, arrays))
             }
-            Job::BandStretch(b) => band_observables(b),
+            Job::BandStretch(b) => Ok((band_observables(b)?, Arrays::new())),
+            Job::ModalImpact { model, run, trace_points } => {
+                let sys = modal_system(model)?;
+                let r = sys.impact(run)?;
+                Ok((modal_impact_observables(&r, sys.n_modes()), trace_arrays(&r.trace, *trace_points)))
+            }
+            Job::ModalCompression { model, run, trace_points } => {
+                let sys = modal_system(model)?;
+                let c = sys.compression(run)?;
+                let mut o = Observables::new();
+                o.insert("energy_error".into(), c.energy_error);
+                o.insert("gap".into(), c.gap);
+                let t_half = c.trace.last().map_or(0.0, |p| p.t) / 2.0;
+                let (mean, amplitude) = c.oscillation(t_half);
+                o.insert("y0_mean_late".into(), mean);
+                o.insert("y0_amplitude_late".into(), amplitude);
+                o.insert("n_modes".into(), sys.n_modes() as f64);
+                Ok((o, trace_arrays(&c.trace, *trace_points)))
+            }
         }
     }
+}
+
+/// Model B built once per parameter set and process: building selects the modes (root
+/// finding, ≈ 0.1–0.2 s at N = 1189), which a thermal ensemble would otherwise repeat for
+/// every sample. Keyed by the model's JSON; holds at most a few systems.
+fn modal_system(model: &ModelB) -> Result<Arc<ModalSystem>, SimError> {
+    static SYSTEMS: OnceLock<Mutex<HashMap<String, Arc<ModalSystem>>>> = OnceLock::new();
+    let key = serde_json::to_string(model).expect("models serialise");
+    let systems = SYSTEMS.get_or_init(Default::default);
+    if let Some(s) = systems.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+        return Ok(Arc::clone(s));
+    }
+    let sys = Arc::new(ModalSystem::new(model)?);
+    let mut map = systems.lock().unwrap_or_else(|e| e.into_inner());
+    if map.len() >= 8 {
+        map.clear();
+    }
+    map.insert(key, Arc::clone(&sys));
+    Ok(sys)
+}
+
+/// The trace as arrays, strided to at most `max_points` entries (the last point always kept).
+fn trace_arrays(trace: &[TracePoint], max_points: usize) -> Arrays {
+    let mut a = Arrays::new();
+    if max_points == 0 || trace.is_empty() {
+        return a;
+    }
+    let stride = trace.len().div_ceil(max_points).max(1);
+    let mut picked: Vec<&TracePoint> = trace.iter().step_by(stride).collect();
+    if (trace.len() - 1) % stride != 0 {
+        picked.push(trace.last().expect("non-empty"));
+    }
+    let fields: [(&str, fn(&TracePoint) -> f64); 7] = [
+        ("t", |p| p.t),
+        ("y0", |p| p.y0),
+        ("v0", |p| p.v0),
+        ("h", |p| p.h),
+        ("h_disk", |p| p.h_disk),
+        ("f_tot", |p| p.f_tot),
+        ("e_internal", |p| p.e_internal),
+    ];
+    for (name, get) in fields {
+        a.insert(name.into(), picked.iter().map(|p| get(p)).collect());
+    }
+    a
+}
+
+/// The scalars of a model-B impact (units R, c, M): `e`, `v_out`, `t_contact`, `max_force`,
+/// `max_compression`, `internal_energy_before`, `internal_energy_after`, `energy_error`,
+/// `gap`, `t_end`, `steps`, `n_modes`.
+pub fn modal_impact_observables(r: &crate::modal::ModalImpact, n_modes: usize) -> Observables {
+    let mut o = Observables::new();
+    for (k, v) in [
+        ("e", r.e),
+        ("v_out", r.v_out),
+        ("t_contact", r.contact_time),
+        ("max_force", r.max_force),
+        ("max_compression", r.max_compression),
+        ("internal_energy_before", r.internal_energy_before),
+        ("internal_energy_after", r.internal_energy_after),
+        ("energy_error", r.energy_error),
+        ("gap", r.gap),
+        ("t_end", r.t_end),
+        ("steps", r.steps as f64),
+        ("n_modes", n_modes as f64),
+    ] {
+        if v.is_finite() {
+            o.insert(k.into(), v);
+        }
+    }
+    o
+}
+
+/// Initial and final positions of the impactor and its changed nearest neighbours.
+fn positions_and_topology(
+    sim: &crate::scene::Sim,
+    impactor: &str,
+    rec: &ImpactRecord,
+    o: &mut Observables,
+    arrays: &mut Arrays,
+) -> Result<(), SimError> {
+    use crate::error::ParamError;
+    let body = sim.body(impactor).ok_or_else(|| ParamError::new("impactor", format!("no body `{impactor}`")))?;
+    let range = body.range.clone();
+    let (first, last) = match (rec.snapshots.first(), rec.snapshots.last()) {
+        (Some(a), Some(b)) => (a, b),
+        _ => return Err(ParamError::new("positions", "the run recorded no snapshots").into()),
+    };
+    arrays.insert("x_initial".into(), first.x[range.clone()].to_vec());
+    arrays.insert("y_initial".into(), first.y[range.clone()].to_vec());
+    arrays.insert("x_final".into(), last.x[range.clone()].to_vec());
+    arrays.insert("y_final".into(), last.y[range.clone()].to_vec());
+    let springs = &sim.model.springs;
+    let bonds: Vec<(u32, u32)> = (0..springs.len())
+        .map(|b| springs.ends(b))
+        .filter(|(i, j)| range.contains(i) && range.contains(j))
+        .map(|(i, j)| (i as u32, j as u32))
+        .collect();
+    let change = crate::measure::topology::count_changed_neighbours(&bonds, &last.x, &last.y, 1.3 * body.spacing)?;
+    o.insert("neighbours_broken".into(), change.broken as f64);
+    o.insert("neighbours_formed".into(), change.formed as f64);
+    Ok(())
 }
 
 /// Runs a [`BandStretch`]. Observables: `young`, `poisson` (from all loads,
@@ -191,8 +360,34 @@ mod tests {
         let text = serde_json::to_string(&job).unwrap();
         assert!(text.contains("\"kind\":\"band_stretch\""), "{text}");
         assert_eq!(serde_json::from_str::<Job>(&text).unwrap(), job);
-        let (a, b) = (job.run().unwrap(), job.run().unwrap());
+        let ((a, _), (b, _)) = (job.run().unwrap(), job.run().unwrap());
         assert_eq!(a.get("young"), b.get("young"));
         assert!(a["poisson"] > 0.0 && a["young_over_k"] > 0.5, "{a:?}");
+    }
+
+    #[test]
+    fn modal_impact_jobs_give_e_and_strided_traces() {
+        let mut model = ModelB::with_modes(6, 24);
+        model.n_points = model.default_points();
+        let job = Job::ModalImpact { model, run: ImpactRun::at(0.1), trace_points: 50 };
+        let text = serde_json::to_string(&job).unwrap();
+        assert!(text.contains("\"kind\":\"modal_impact\""), "{text}");
+        assert_eq!(serde_json::from_str::<Job>(&text).unwrap(), job);
+        let (o, a) = job.run().unwrap();
+        assert!(o["e"] > 0.5 && o["e"] <= 1.0 + 1e-9, "{o:?}");
+        let n = a["t"].len();
+        assert!((2..=51).contains(&n), "{n}");
+        assert!(a["t"].windows(2).all(|w| w[1] > w[0]));
+        assert_eq!(a["f_tot"].len(), n);
+    }
+
+    #[test]
+    fn impacts_with_positions_count_no_changes_in_a_gentle_impact() {
+        let scene = crate::scene::presets::model_a(0.05, 0.0, 500.0, 6.0, crate::integrate::Method::ForestRuth, 0.02);
+        let (o, a) = Job::impact_with_positions(scene).run().unwrap();
+        assert_eq!(o["neighbours_broken"], 0.0, "{o:?}");
+        assert_eq!(o["neighbours_formed"], 0.0, "{o:?}");
+        assert_eq!(a["x_final"].len(), o["points"] as usize);
+        assert_eq!(a["x_initial"].len(), a["y_final"].len());
     }
 }

@@ -98,6 +98,10 @@ impl RunConfig {
 /// units. Missing names mean "undefined for this run" (β of a normal impact).
 pub type Observables = BTreeMap<String, f64>;
 
+/// Named arrays of one run (a force–deformation trace, final positions), for the cases
+/// that draw more than scalars. Kept small: a job subsamples its traces (≲ 2000 entries).
+pub type Arrays = BTreeMap<String, Vec<f64>>;
+
 /// One independent run of a case.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunSpec {
@@ -124,6 +128,9 @@ pub struct RunResult {
     pub spec: RunSpec,
     /// Its observables, or why it failed (a blow-up is an answer, not a number).
     pub result: Result<Observables, String>,
+    /// Its arrays (empty when it failed or the job records none).
+    #[serde(default)]
+    pub arrays: Arrays,
     /// Wall time of the run itself (one thread), s; 0 for nothing measured.
     pub wall_s: f64,
     /// Whether it came from the cache.
@@ -134,6 +141,11 @@ impl RunResult {
     /// Observable `name`, if the run succeeded and defined it.
     pub fn get(&self, name: &str) -> Option<f64> {
         self.result.as_ref().ok().and_then(|o| o.get(name).copied())
+    }
+
+    /// Array `name`, if the run succeeded and recorded it.
+    pub fn array(&self, name: &str) -> Option<&[f64]> {
+        self.arrays.get(name).map(Vec::as_slice)
     }
 }
 
@@ -155,6 +167,21 @@ pub struct Curve {
     pub x: Vec<f64>,
     /// Ordinates.
     pub y: Vec<f64>,
+    /// Draw as unconnected dots (positions, a scatter of samples) instead of a line.
+    #[serde(default)]
+    pub dots: bool,
+}
+
+impl Curve {
+    /// A line through `(x, y)` in the given order (a loop stays a loop).
+    pub fn line(name: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
+        Curve { name: name.into(), x, y, dots: false }
+    }
+
+    /// Unconnected dots at `(x, y)`.
+    pub fn dots(name: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
+        Curve { name: name.into(), x, y, dots: true }
+    }
 }
 
 /// What a case's reduction returns.
@@ -187,6 +214,12 @@ pub struct PlotSpec {
     pub y_label: String,
     /// Logarithmic x axis.
     pub log_x: bool,
+    /// Logarithmic y axis (Fig 2.8's log–log plot).
+    #[serde(default)]
+    pub log_y: bool,
+    /// Equal scales on both axes, in a square frame (a configuration of points).
+    #[serde(default)]
+    pub square: bool,
     /// Names of the series to draw (all when empty): series on other scales or axes stay
     /// in the tables.
     #[serde(default)]

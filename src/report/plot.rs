@@ -79,19 +79,31 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
 
 /// Draws `outcome` into the SVG file `path`; `false` if there is nothing to draw.
 pub fn draw(path: &Path, title: &str, outcome: &Outcome) -> Result<bool, HarnessError> {
-    let Some(((x0, x1), (y0, y1))) = bounds(outcome) else { return Ok(false) };
-    let pad = 0.08 * (y1 - y0).max(1e-12 * y1.abs().max(1.0));
-    let yr = (y0 - pad)..(y1 + pad);
+    let Some(((mut x0, mut x1), (mut y0, mut y1))) = bounds(outcome) else { return Ok(false) };
+    if outcome.plot.square {
+        // One scale on both axes: widen the narrower range about its centre.
+        let half = 0.5 * (x1 - x0).max(y1 - y0);
+        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        (x0, x1, y0, y1) = (cx - half, cx + half, cy - half, cy + half);
+    }
     let io = |e: String| HarnessError::Io { path: path.into(), reason: e };
-    let log = outcome.plot.log_x && x0 > 0.0;
+    let log_x = outcome.plot.log_x && x0 > 0.0;
+    let log_y = outcome.plot.log_y && y0 > 0.0;
     let mut svg = String::new();
-    let res = if log {
-        let (lo, hi) = (x0 / 1.25, x1 * 1.25);
-        let xr = (lo..hi).log_scale().with_key_points(log_ticks(lo, hi));
-        render(&mut svg, title, outcome, xr, yr)
-    } else {
-        let xpad = 0.05 * (x1 - x0).max(1e-12);
-        render(&mut svg, title, outcome, (x0 - xpad)..(x1 + xpad), yr)
+    let size = if outcome.plot.square { (600, 600) } else { (720, 480) };
+    let lin = |lo: f64, hi: f64, f: f64| {
+        let pad = f * (hi - lo).max(1e-12 * hi.abs().max(1.0));
+        (lo - pad)..(hi + pad)
+    };
+    let logr = |lo: f64, hi: f64| {
+        let (lo, hi) = (lo / 1.25, hi * 1.25);
+        (lo..hi).log_scale().with_key_points(log_ticks(lo, hi))
+    };
+    let res = match (log_x, log_y) {
+        (true, true) => render(&mut svg, size, title, outcome, logr(x0, x1), logr(y0, y1)),
+        (true, false) => render(&mut svg, size, title, outcome, logr(x0, x1), lin(y0, y1, 0.08)),
+        (false, true) => render(&mut svg, size, title, outcome, lin(x0, x1, 0.05), logr(y0, y1)),
+        (false, false) => render(&mut svg, size, title, outcome, lin(x0, x1, 0.05), lin(y0, y1, 0.08)),
     };
     res.map_err(io)?;
     // Rendered to memory, then written atomically: an interrupted report leaves no half figure.
@@ -99,12 +111,14 @@ pub fn draw(path: &Path, title: &str, outcome: &Outcome) -> Result<bool, Harness
     Ok(true)
 }
 
-fn render<X>(svg: &mut String, title: &str, outcome: &Outcome, xr: X, yr: std::ops::Range<f64>) -> Result<(), String>
+fn render<X, Y>(svg: &mut String, size: (u32, u32), title: &str, outcome: &Outcome, xr: X, yr: Y) -> Result<(), String>
 where
     X: AsRangedCoord<Value = f64>,
     X::CoordDescType: ValueFormatter<f64>,
+    Y: AsRangedCoord<Value = f64>,
+    Y::CoordDescType: ValueFormatter<f64>,
 {
-    let root = SVGBackend::with_string(svg, (720, 480)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, size).into_drawing_area();
     let e = |x: &dyn std::fmt::Debug| format!("{x:?}");
     root.fill(&WHITE).map_err(|x| e(&x))?;
     let mut chart = ChartBuilder::on(&root)
@@ -146,11 +160,20 @@ where
     }
     for (k, cv) in outcome.curves.iter().enumerate() {
         let c = COLOURS[(k + n_drawn) % COLOURS.len()];
-        chart
-            .draw_series(LineSeries::new(cv.x.iter().copied().zip(cv.y.iter().copied()), c.stroke_width(2)))
-            .map_err(|x| e(&x))?
-            .label(cv.name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        let xy = cv.x.iter().copied().zip(cv.y.iter().copied());
+        if cv.dots {
+            chart
+                .draw_series(xy.map(|p| Circle::new(p, 2, c.filled())))
+                .map_err(|x| e(&x))?
+                .label(cv.name.as_str())
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+        } else {
+            chart
+                .draw_series(LineSeries::new(xy, c.stroke_width(2)))
+                .map_err(|x| e(&x))?
+                .label(cv.name.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        }
     }
     chart
         .configure_series_labels()
