@@ -50,8 +50,8 @@ fn every_case_has_reference_data_and_a_test() {
     }
 }
 
-/// Snapshot value: fits and entry values, rounded to a tenth of the band (or the fit's
-/// standard error where no band names the fit).
+/// Snapshot value: fits and entry values, rounded to a tenth of the band (or of a one-sided
+/// bound; or the fit's standard error where no band names the fit).
 fn rounded(r: &restitution::harness::CaseResult) -> Value {
     let band_res = |b: [Option<f64>; 2]| match b {
         [Some(lo), Some(hi)] if hi > lo => Some((hi - lo) / 10.0),
@@ -73,6 +73,9 @@ fn rounded(r: &restitution::harness::CaseResult) -> Value {
             (Some(res), _) => round_resolved(v, res),
             // A zero-width band (an exact count) is compared exactly.
             (None, [Some(lo), Some(hi)]) if lo == hi => v,
+            // A one-sided bound (`all_below(1e-6)`): a tenth of the bound, so that round-off-level
+            // values (a Newton–damped difference of 1e-10) do not enter the snapshot.
+            (None, [None, Some(b)] | [Some(b), None]) if b != 0.0 => round_resolved(v, b.abs() / 10.0),
             (None, _) => round_sig(v, 3),
         });
         entries.insert(e.name.clone(), json!({ "value": value, "verdict": e.verdict }));

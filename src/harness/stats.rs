@@ -150,7 +150,7 @@ mod tests {
     #[test]
     fn rounding() {
         assert_eq!(round_sig(0.1 + 0.2, 3), 0.3);
-        assert_eq!(round_sig(6.2831853, 4), 6.283);
+        assert_eq!(round_sig(7.2831853, 4), 7.283);
         assert_eq!(round_sig(0.0, 3), 0.0);
         assert!(round_sig(f64::NAN, 3).is_nan());
         assert_eq!(sig_figs_for(100.0, 1e-6), 9);
