@@ -531,7 +531,16 @@ fn dispatch(cmd: Command) -> Res<()> {
         Command::Report { fidelity, cache, out, threads } => {
             let cases = resolve(&["all".into()])?;
             let cfg = RunConfig::new(fidelity.get());
-            let results = run_cases(&cases, &cfg, &Cache::at(&cache), threads)?;
+            let cache = Cache::at(&cache);
+            // Quick report: a case whose full-fidelity runs are all in the cache (made with this
+            // simulator) is reported at full fidelity; the summary's fidelity column says which.
+            let mut results = Vec::new();
+            for case in &cases {
+                let full = RunConfig::new(Fidelity::Full);
+                let use_full = cfg.fidelity == Fidelity::Quick && harness::fully_cached(case.0, &full, &cache);
+                let c = if use_full { full } else { cfg };
+                results.extend(run_cases(std::slice::from_ref(case), &c, &cache, threads)?);
+            }
             let command = format!("restitution report --{}", cfg.fidelity);
             let written = report::write(&out, &cases, &results, &cfg, &command)?;
             println!("wrote {} and {} figure(s)", out.display(), written);

@@ -367,6 +367,12 @@ impl CaseResult {
     }
 }
 
+/// Whether every run of `case` at `cfg` is in `cache` with a matching key (made by this
+/// simulator from the same job): executing it then costs only the reduction.
+pub fn fully_cached(case: &dyn Reproduction, cfg: &RunConfig, cache: &Cache) -> bool {
+    cache.root().is_some() && case.runs(cfg).iter().all(|spec| cache.lookup(case.id(), cfg, spec).is_some())
+}
+
 /// Runs a case: its runs in parallel through `cache` (on the current rayon pool), then
 /// the reduction, then the comparison with `reference`. `progress` is called once per
 /// finished run (from worker threads).
