@@ -44,6 +44,15 @@
 //! softness, not only the disk, may set the turning point; the excess is extrapolated
 //! linearly in 1/(a0 R) (Ch. 2.1.2).
 //!
+//! **Measured** (full fidelity, 2026-12-13). At a0 = 500/R, as in the dissertation, every
+//! claim holds: 1 − e² = 0.0164 at 0.01c (loop area = (1 − e²) M v²/2 to 5·10⁻⁸), branch
+//! gap 7 % of h_disk,max; at 0.001c 1 − e² = 7·10⁻¹⁰, F = k h_disk within 0.2 % of F_max
+//! while the best-scaled Eq. 1.7 misses by 2.2 %, and F_max exceeds Eq. 1.7 by 39 %
+//! (47 % at N = 437). At 0.01c the turning point is on Eq. 1.7 (+0.9 %). But the 0.001c
+//! picture is largely the wall's: at a0 R = 1000 and 2000 the excess falls to 22 % and 13 %
+//! (line in 1/(a0 R) to a0 → ∞: 5 %), and the loop comes back (1 − e² = 10⁻⁵ and 10⁻³,
+//! branch gap 1.4 % at 2000): the soft wall makes the slow impact adiabatic.
+//!
 //! **Reference data:** `reference-data/fig2_03.json`.
 
 use crate::harness::{Curve, Fidelity, FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
@@ -255,7 +264,8 @@ impl Reproduction for Case {
             put("turning_point_excess_v0.001_N_inf", x0);
             out.notes.push(format!(
                 "Turning point at 0.001c: F_max/F_Eq1.7 − 1 = {a:.3} (N = 1189), {b:.3} (N = 437); extrapolated \
-                 linearly in 1/√N (two points) {x0:.3}: mode truncation explains part, not all, of the distance."
+                 linearly in 1/√N (two points) {x0:.3}: mode truncation explains part of the distance (its dependence \
+                 on the wall stiffness a0 is measured at full fidelity)."
             ));
         }
         // Full fidelity: the same at stiffer walls, and a line in 1/(a0 R) through a0 = 500, 1000,
@@ -339,7 +349,9 @@ impl Reproduction for Case {
             let x = l.hd.iter().map(|x| x / hm).collect();
             let y = l.f.iter().map(|f| f / fm).collect();
             out.curves.push(Curve::line(name, x, y));
-            let xs: Vec<f64> = (1..=60).map(|i| 1.1 * f64::from(i) / 60.0).collect();
+            // Eq. 1.7 drawn past the turning point (to 1.5 h_disk,max), which keeps the turning
+            // points clear of the legend in the upper right.
+            let xs: Vec<f64> = (1..=75).map(|i| 1.5 * f64::from(i) / 75.0).collect();
             let (xh, yh): (Vec<f64>, Vec<f64>) =
                 xs.iter().filter_map(|&x| hertz(x * hm, nu).map(|f| (x, f / fm))).unzip();
             out.curves.push(Curve::line(format!("Eq. 1.7, v = {}c", l.v), xh, yh));

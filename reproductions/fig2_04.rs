@@ -38,6 +38,15 @@
 //! the text), plus one sample run for 2000 R/c (≈ 165 periods) whose envelope is fitted per
 //! window of t_end, to tell a decay from a relaxation that stops; ≈ 240 s of CPU.
 //!
+//! **Measured** (full fidelity, 2026-12-13). T = 12.1206 ± 0.0001 R/c (the estimate above:
+//! 11.85, 2.3 % short); half peak-to-peak 0.0182 (2R) about 0.4965 (2R); envelope
+//! γ = (2.3 ± 1.0)·10⁻⁶ c/R over 500 R/c (2.4 σ; 1.6 σ with the AR(1) correction,
+//! ρ = 0.38), |γ| t_end = 1.1·10⁻³. The trend is deterministic (each of the 20 samples has
+//! its own γ > 0, (2.3 ± 0.7)·10⁻⁶ c/R, mean ± sd: at T = 10⁻⁸ they differ by < 1 % of the
+//! amplitude), so the samples' spread cannot tell it from zero; and it is not a decay: over
+//! 2000 R/c the mean peak-to-peak per 500 R/c window falls by 0.044 % and 0.086 % and then
+//! stays (0.086 %), a relaxation of 10⁻³ of the amplitude after the first deformation.
+//!
 //! **Reference data:** `reference-data/fig2_04.json`.
 
 use crate::fit::{fit, linear, Data, Model};
@@ -259,6 +268,27 @@ impl Reproduction for Case {
         out.values.insert("envelope_residual_lag1".into(), rho);
         out.values.insert("damping_significance_ar1".into(), gamma.abs() / (se * inflate));
         long_run(&long, t_end, &mut out);
+        // Each sample's own envelope rate: the spread over samples is thermal, the trend common.
+        let per: Vec<f64> = ok
+            .iter()
+            .filter_map(|r| {
+                let ys: Vec<f64> = r.array("y0")?.iter().map(|y| y / 2.0).collect();
+                let (tm, lpp): (Vec<f64>, Vec<f64>) = periods(&t, &ys).1.iter().map(|&(t, p)| (t, p.ln())).unzip();
+                linear(&tm, &lpp, None).ok().map(|f| -f.params[1].value)
+            })
+            .collect();
+        if per.len() >= 2 {
+            let m = per.iter().sum::<f64>() / per.len() as f64;
+            let sd = (per.iter().map(|g| (g - m).powi(2)).sum::<f64>() / (per.len() - 1) as f64).sqrt();
+            out.values.insert("damping_rate_sample_mean".into(), m);
+            out.values.insert("damping_rate_sample_sd".into(), sd);
+            out.notes.push(format!(
+                "Per-sample envelope rates: {} of {} positive, mean {m:.2e}, sd {sd:.2e} c/R (the samples share the \
+                 deterministic T = 0 motion; their spread measures the thermal noise, not the trend's uncertainty).",
+                per.iter().filter(|g| **g > 0.0).count(),
+                per.len()
+            ));
+        }
         let amp = 0.5 * pp.iter().map(|p| p.1).sum::<f64>() / pp.len() as f64;
         let mean = y.iter().sum::<f64>() / y.len() as f64;
         out.values.insert("amplitude".into(), amp);
