@@ -55,7 +55,9 @@
 //!
 //! **Reference data:** `reference-data/fig2_03.json`.
 
-use crate::harness::{Curve, Fidelity, FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::harness::{
+    Curve, Fidelity, FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+};
 use crate::modal::{ImpactRun, ModelB};
 use crate::theory::hertz2d::force_eq1_7;
 use std::collections::BTreeMap;
@@ -72,7 +74,8 @@ const FIT_FLOOR: f64 = 0.01;
 pub struct Case;
 
 /// (label, speed v (c), modes N).
-const RUNS: [(&str, f64, usize); 3] = [("v0.01_N1189", 0.01, 1189), ("v0.001_N1189", 0.001, 1189), ("v0.001_N437", 0.001, 437)];
+const RUNS: [(&str, f64, usize); 3] =
+    [("v0.01_N1189", 0.01, 1189), ("v0.001_N1189", 0.001, 1189), ("v0.001_N437", 0.001, 437)];
 
 /// Wall stiffnesses a0 (1/R) of the full-fidelity check of the turning point at 0.001c
 /// (Ch. 2.1.2: finite-a0 corrections ∝ 1/(a0 R)).
@@ -80,7 +83,11 @@ const STIFFER_WALLS: [f64; 2] = [1000.0, 2000.0];
 
 fn run(label: &str, v: f64, n: usize, model: ModelB) -> RunSpec {
     let coords = BTreeMap::from([("v".into(), v), ("N".into(), n as f64), ("a0".into(), model.a0)]);
-    RunSpec { label: label.into(), coords, job: Job::ModalImpact { model, run: ImpactRun::at(v), trace_points: TRACE_POINTS } }
+    RunSpec {
+        label: label.into(),
+        coords,
+        job: Job::ModalImpact { model, run: ImpactRun::at(v), trace_points: TRACE_POINTS },
+    }
 }
 
 /// One impact's trace and what is measured on it.
@@ -136,7 +143,9 @@ impl Loop {
             for i in idx {
                 if self.f[i] >= level {
                     return Some(match prev {
-                        Some(p) => self.hd[p] + (level - self.f[p]) * (self.hd[i] - self.hd[p]) / (self.f[i] - self.f[p]),
+                        Some(p) => {
+                            self.hd[p] + (level - self.f[p]) * (self.hd[i] - self.hd[p]) / (self.f[i] - self.f[p])
+                        }
                         None => self.hd[i],
                     });
                 }

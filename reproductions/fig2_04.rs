@@ -51,7 +51,7 @@
 
 use crate::fit::{fit, linear, Data, Model};
 use crate::harness::{
-    Curve, FitParam, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+    Curve, Fidelity, FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
 };
 use crate::modal::{CompressionRun, ModelB};
 use crate::theory::hertz2d::indentation_eq1_7;
@@ -151,7 +151,11 @@ fn long_run(long: &[&RunResult], window: f64, out: &mut Outcome) {
         let base = *first_mean.get_or_insert(mean);
         if let Ok(f) = linear(&tm, &lpp, None) {
             let (g, s) = (-f.params[1].value, f.params[1].stderr);
-            parts.push(format!("[{w0:.0}, {:.0}): γ = {g:.1e} ± {s:.1e}, pp {:+.3} %", w0 + window, 100.0 * (mean / base - 1.0)));
+            parts.push(format!(
+                "[{w0:.0}, {:.0}): γ = {g:.1e} ± {s:.1e}, pp {:+.3} %",
+                w0 + window,
+                100.0 * (mean / base - 1.0)
+            ));
         }
         w0 += window;
     }
@@ -224,8 +228,9 @@ impl Reproduction for Case {
         }
         let n = ok.len() as f64;
         // ⟨y0⟩ in units of 2R (Fig. 2.4), and the largest sample standard deviation.
-        let y: Vec<f64> =
-            (0..t.len()).map(|i| ok.iter().map(|r| r.array("y0").expect("checked")[i]).sum::<f64>() / n / 2.0).collect();
+        let y: Vec<f64> = (0..t.len())
+            .map(|i| ok.iter().map(|r| r.array("y0").expect("checked")[i]).sum::<f64>() / n / 2.0)
+            .collect();
         let spread = (0..t.len())
             .map(|i| {
                 let v = ok.iter().map(|r| (r.array("y0").expect("checked")[i] / 2.0 - y[i]).powi(2)).sum::<f64>();
@@ -262,7 +267,8 @@ impl Reproduction for Case {
         out.values.insert("damping_over_run".into(), gamma.abs() * t_end);
         // The residuals of neighbouring periods are correlated (beating with the internal modes),
         // which the scatter-based σ_γ ignores; the AR(1) factor √((1+ρ)/(1−ρ)) is reported beside it.
-        let resid: Vec<f64> = tm.iter().zip(&lpp).map(|(t, l)| l - (ef.params[0].value + ef.params[1].value * t)).collect();
+        let resid: Vec<f64> =
+            tm.iter().zip(&lpp).map(|(t, l)| l - (ef.params[0].value + ef.params[1].value * t)).collect();
         let rho = lag1(&resid);
         let inflate = ((1.0 + rho) / (1.0 - rho)).max(1.0).sqrt();
         out.values.insert("envelope_residual_lag1".into(), rho);
