@@ -5,6 +5,7 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
+pub mod fig2_02;
 pub mod fig2_05;
 pub mod fig4_03;
 
@@ -12,7 +13,7 @@ use crate::harness::{normalize_id, HarnessError, Reproduction};
 
 /// Every case, in figure order.
 pub fn all() -> Vec<&'static dyn Reproduction> {
-    vec![&fig2_05::Case, &fig4_03::Case]
+    vec![&fig2_02::Case, &fig2_05::Case, &fig4_03::Case]
 }
 
 /// The case with id `id` (`fig2.5`, `fig2_05`, ...).
