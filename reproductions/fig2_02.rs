@@ -44,7 +44,9 @@
 //! **Reference data:** `reference-data/fig2_02.json`.
 
 use crate::harness::Fidelity;
-use crate::harness::{FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::harness::{
+    FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
+};
 use crate::integrate::Method;
 use crate::modal::{ImpactRun, ModelB};
 use crate::scene::presets;
@@ -66,8 +68,10 @@ const MODE_SETS: [(u32, usize); 6] = [(10, 50), (15, 110), (20, 200), (30, 437),
 const MODES_FIT_FROM: usize = 200;
 /// Wall stiffnesses a0 R of the 1/(a0 R) series (at N = 437).
 const A0_SET: [f64; 4] = [250.0, 500.0, 1000.0, 2000.0];
-/// Speed of the size diagnostic (c).
-const V_SIZE: f64 = 0.01;
+/// Speeds of the size diagnostic (c): one where the models agree, one where they do not.
+const V_SIZES: [f64; 2] = [0.01, 0.1];
+/// Wall stiffnesses a0 R of model A's a0 diagnostic (R = 20 d0, v = V_SERIES, θ = π/72, Forest–Ruth).
+const A0_SET_A: [f64; 3] = [500.0, 1000.0, 2000.0];
 /// Speeds at or above which "model A ≈ model B" is tested (Ch. 2.2.1: "larger than 0.1c").
 const V_HIGH: f64 = 0.1;
 /// Speeds at or below which the low-speed gap is reported.
@@ -86,6 +90,8 @@ struct ARun {
     n: u32,
     rk4: bool,
     boundary: bool,
+    /// Wall stiffness a0 in 1/R.
+    a0: f64,
 }
 
 impl ARun {
@@ -93,7 +99,8 @@ impl ARun {
         let (r, v, n) = (self.r, self.v, self.n);
         let m = if self.rk4 { "rk4" } else { "fr" };
         let w = if self.boundary { "_bnd" } else { "" };
-        format!("A_R{r}_v{v}_th{n}_{m}{w}")
+        let a = if self.a0 == A0 { String::new() } else { format!("_a{}", self.a0) };
+        format!("A_R{r}_v{v}_th{n}_{m}{w}{a}")
     }
 }
 
@@ -107,7 +114,7 @@ struct Plan {
     dt_check: (f64, f64),
     /// Speeds of the boundary-only runs (orientation 1, main method).
     boundary_speeds: Vec<f64>,
-    /// Sizes of the size diagnostic at V_SIZE (Forest–Ruth), and its orientations.
+    /// Sizes of the size diagnostic at V_SIZES (Forest–Ruth), and its orientations.
     sizes: Vec<f64>,
     size_orientations: u32,
 }
@@ -145,20 +152,25 @@ impl Plan {
         let mut runs = vec![];
         for &v in &self.speeds_a {
             for n in 1..=self.orientations {
-                runs.push(ARun { r: R_A, v, n, rk4: self.rk4, boundary: false });
+                runs.push(ARun { r: R_A, v, n, rk4: self.rk4, boundary: false, a0: A0 });
             }
         }
         let (r, v) = self.dt_check;
         for rk4 in [false, true] {
-            runs.push(ARun { r, v, n: 1, rk4, boundary: false });
+            runs.push(ARun { r, v, n: 1, rk4, boundary: false, a0: A0 });
         }
         for &v in &self.boundary_speeds {
-            runs.push(ARun { r: R_A, v, n: 1, rk4: self.rk4, boundary: true });
+            runs.push(ARun { r: R_A, v, n: 1, rk4: self.rk4, boundary: true, a0: A0 });
         }
-        for &r in &self.sizes {
-            for n in 1..=self.size_orientations {
-                runs.push(ARun { r, v: V_SIZE, n, rk4: false, boundary: false });
+        for v in V_SIZES {
+            for &r in &self.sizes {
+                for n in 1..=self.size_orientations {
+                    runs.push(ARun { r, v, n, rk4: false, boundary: false, a0: A0 });
+                }
             }
+        }
+        for a0 in A0_SET_A {
+            runs.push(ARun { r: R_A, v: V_SERIES, n: 1, rk4: false, boundary: false, a0 });
         }
         let mut seen = std::collections::BTreeSet::new();
         runs.retain(|a| seen.insert(a.label()));
@@ -169,7 +181,7 @@ impl Plan {
     /// speed ≤ 0.2 c, orientation 1, main method.
     fn plastic_run(&self) -> ARun {
         let v = self.speeds_a.iter().copied().filter(|&v| v <= 0.2).fold(0.0, f64::max);
-        ARun { r: R_A, v, n: 1, rk4: self.rk4, boundary: false }
+        ARun { r: R_A, v, n: 1, rk4: self.rk4, boundary: false, a0: A0 }
     }
 
     /// Model-B runs: (label, model, v).
@@ -214,7 +226,7 @@ fn a_spec(a: &ARun, plastic: bool, seed: u64) -> RunSpec {
     } else {
         (Method::ForestRuth, presets::model_a_dt(a.r) * SYMPLECTIC_OVER_RK4_STEP)
     };
-    let mut scene = presets::model_a(a.v, theta, A0, a.r, method, dt);
+    let mut scene = presets::model_a(a.v, theta, a.a0, a.r, method, dt);
     scene.seed = seed;
     if a.boundary {
         for i in &mut scene.interactions {
@@ -230,6 +242,7 @@ fn a_spec(a: &ARun, plastic: bool, seed: u64) -> RunSpec {
         ("n".into(), f64::from(a.n)),
         ("rk4".into(), f64::from(u8::from(a.rk4))),
         ("boundary".into(), f64::from(u8::from(a.boundary))),
+        ("a0".into(), a.a0),
     ]);
     let job = if plastic { Job::impact_with_positions(scene) } else { Job::impact(scene) };
     RunSpec { label: a.label(), coords, job }
@@ -310,7 +323,8 @@ impl Reproduction for Case {
             },
             ..Default::default()
         };
-        let main = |v: f64, n: u32| ARun { r: R_A, v, n, rk4: p.rk4, boundary: false };
+        let main = |v: f64, n: u32| ARun { r: R_A, v, n, rk4: p.rk4, boundary: false, a0: A0 };
+        let fr = |r: f64, v: f64, n: u32, a0: f64| ARun { r, v, n, rk4: false, boundary: false, a0 };
         // Fig. 2.2's three lines: model A averaged over orientations, model B at both N.
         let samples_a: Vec<(f64, f64)> = p
             .speeds_a
@@ -366,7 +380,11 @@ impl Reproduction for Case {
             ));
         }
         // Claim 3: N = 437 against 1189 at every speed.
-        let conv = b437.points.iter().filter_map(|q| at(&b1189, q.x).map(|e| (q.mean - e).abs())).fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))));
+        let conv = b437
+            .points
+            .iter()
+            .filter_map(|q| at(&b1189, q.x).map(|e| (q.mean - e).abs()))
+            .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))));
         if let Some(d) = conv {
             out.values.insert("max_abs_diff_B437_B1189".into(), d);
         }
@@ -402,27 +420,30 @@ impl Reproduction for Case {
         if let Some(d) = bdiff {
             out.values.insert("boundary_only_abs_diff".into(), d);
         }
-        let bnd = Series::from_samples("e model A boundary-only wall (θ = π/72)", "e", &bnd);
+        let bnd = Series::from_samples("boundary-only wall: e model A (θ = π/72)", "e", &bnd);
 
         // The Δt / method check of Ch. 2.1.3.
         let (r, v) = p.dt_check;
-        let pair = [false, true].map(|rk4| e_a(runs, &ARun { r, v, n: 1, rk4, boundary: false }));
+        let pair = [false, true].map(|rk4| e_a(runs, &ARun { rk4, ..fr(r, v, 1, A0) }));
         if let [Some(fr), Some(rk)] = pair {
             out.values.insert("dt_sensitivity".into(), (fr - rk).abs());
         }
 
-        // Size diagnostic (a0 R = 500 at every size).
-        let size: Vec<(f64, f64)> = p
-            .sizes
-            .iter()
-            .flat_map(|&r| (1..=p.size_orientations).map(move |n| (r, n)))
-            .filter_map(|(r, n)| e_a(runs, &ARun { r, v: V_SIZE, n, rk4: false, boundary: false }).map(|e| (r, e)))
-            .collect();
-        let size = Series::from_samples(format!("e model A vs R/d0 at v = {V_SIZE}c (a0 R = 500, FR)"), "e", &size);
-        if let Some(eb) = at(&b1189, V_SIZE) {
+        // Size diagnostic (a0 R = 500 at every size) and model A's a0 diagnostic.
+        let mut diag = vec![];
+        for v in V_SIZES {
+            let size: Vec<(f64, f64)> = p
+                .sizes
+                .iter()
+                .flat_map(|&r| (1..=p.size_orientations).map(move |n| (r, n)))
+                .filter_map(|(r, n)| e_a(runs, &fr(r, v, n, A0)).map(|e| (r, e)))
+                .collect();
+            let size =
+                Series::from_samples(format!("size: e model A vs R/d0 at v = {v}c (a0 R = 500, FR)"), "e", &size);
+            let eb = at(&b1189, v).or_else(|| b_get(runs, 1189, A0, v, "e")).unwrap_or(f64::NAN);
             for q in &size.points {
                 out.notes.push(format!(
-                    "Size diagnostic, v = {V_SIZE}c: R = {} d0 (a0 d0 = {}): e_A = {:.4} ({} orientation(s)), \
+                    "Size diagnostic, v = {v}c: R = {} d0 (a0 d0 = {}): e_A = {:.4} ({} orientation(s)), \
                      e_B1189 − e_A = {:.4}.",
                     q.x,
                     A0 / q.x,
@@ -431,7 +452,27 @@ impl Reproduction for Case {
                     eb - q.mean
                 ));
             }
+            diag.push(size);
         }
+        let a0_a: Vec<(f64, f64)> =
+            A0_SET_A.iter().filter_map(|&a| e_a(runs, &fr(R_A, V_SERIES, 1, a)).map(|e| (1.0 / a, e))).collect();
+        let a0_a =
+            Series::from_samples(format!("a0: e model A vs 1/(a0 R) at v = {V_SERIES}c (θ = π/72, FR)"), "e", &a0_a);
+        out.notes.push(format!(
+            "Model A's a0 dependence at v = {V_SERIES}c: {} (model B N=437: {}).",
+            a0_a.points
+                .iter()
+                .rev()
+                .map(|q| format!("a0 R = {}: {:.4}", (1.0 / q.x).round(), q.mean))
+                .collect::<Vec<_>>()
+                .join(", "),
+            A0_SET
+                .iter()
+                .filter_map(|&a| b_get(runs, 437, a, V_SERIES, "e").map(|e| format!("{a}: {e:.4}")))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        diag.push(a0_a);
 
         // Energy: the largest integration error relative to the energy the impact loses.
         let mut ratio = 0.0f64;
@@ -447,17 +488,14 @@ impl Reproduction for Case {
             .iter()
             .filter_map(|&(_, n)| b_get(runs, n, A0, V_SERIES, "e").map(|e| (n as f64, 1.0 / (n as f64).sqrt(), e)))
             .collect();
-        let a0s: Vec<(f64, f64, f64)> = A0_SET
-            .iter()
-            .filter_map(|&a| b_get(runs, 437, a, V_SERIES, "e").map(|e| (a, 1.0 / a, e)))
-            .collect();
+        let a0s: Vec<(f64, f64, f64)> =
+            A0_SET.iter().filter_map(|&a| b_get(runs, 437, a, V_SERIES, "e").map(|e| (a, 1.0 / a, e))).collect();
         let fit_modes: Vec<&(f64, f64, f64)> = modes.iter().filter(|m| m.0 >= MODES_FIT_FROM as f64).collect();
         let mut extra = vec![];
-        for (key, what, pts, all) in [
-            ("modes", "1/√N", fit_modes, &modes),
-            ("a0", "1/(a0 R)", a0s.iter().collect::<Vec<_>>(), &a0s),
-        ] {
-            let name = format!("e model B vs {what} at v = {V_SERIES}c");
+        for (key, what, pts, all) in
+            [("modes", "1/√N", fit_modes, &modes), ("a0", "1/(a0 R)", a0s.iter().collect::<Vec<_>>(), &a0s)]
+        {
+            let name = format!("convergence: e model B vs {what} at v = {V_SERIES}c");
             let s: Vec<(f64, f64)> = all.iter().map(|m| (m.1, m.2)).collect();
             extra.push(Series::from_samples(&name, "e", &s));
             let (x, y): (Vec<f64>, Vec<f64>) = pts.iter().map(|m| (m.1, m.2)).unzip();
@@ -467,7 +505,8 @@ impl Reproduction for Case {
             };
             out.fits.insert(format!("e_inf_{key}"), FitParam { value: a, stderr: se });
             out.values.insert(format!("slope_{key}"), b);
-            let spread = y.iter().fold(f64::NEG_INFINITY, |m, &q| m.max(q)) - y.iter().fold(f64::INFINITY, |m, &q| m.min(q));
+            let spread =
+                y.iter().fold(f64::NEG_INFINITY, |m, &q| m.max(q)) - y.iter().fold(f64::INFINITY, |m, &q| m.min(q));
             out.values.insert(format!("{key}_fit_rms_over_spread"), rms / spread);
             let mut xs = vec![0.0];
             xs.extend(all.iter().map(|m| m.1));
@@ -490,7 +529,8 @@ impl Reproduction for Case {
         if !failed.is_empty() {
             out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join(", ")));
         }
-        out.series = vec![series_a, b437, b1189, gap, gap_low, bnd, size];
+        out.series = vec![series_a, b437, b1189, gap, gap_low, bnd];
+        out.series.extend(diag);
         out.series.extend(extra);
         Ok(out)
     }
