@@ -19,8 +19,9 @@
 //! * Checks: the Δt/method check of Ch. 2.1.3 (Forest–Ruth Δt = 5·10⁻³ against RK4
 //!   Δt = 1.6·10⁻³ √(m/κ) on one run); the boundary-only wall (`WallPoints::Boundary`,
 //!   Ch. 2.1.3 (i)); the changed nearest neighbours at the largest speed (`Job::impact_with_positions`).
-//! * Diagnostics of the low-speed gap: model A at R = 10 (and 40 at full fidelity) d0 with
-//!   a0 R = 500 kept, at v = 0.01 c (series `e model A vs R/d0 …`).
+//! * Diagnostics of the A–B differences: model A at R = 10 d0 (and 40 d0 at full fidelity)
+//!   with a0 R = 500 kept, at v = 0.01 c and 0.1 c (series `size: …`), and at a0 R = 500, 1000,
+//!   2000 (a0 d0 = 25 … 100, the dissertation's two values) at 0.1 c (series `a0: …`).
 //! * Convergence of model B (Ch. 2.1.2, "corrections ∝ 1/√N and ∝ 1/(a0 R)"): e at v = 0.1 c
 //!   for N = 50 … 1189 (n_max = 10 … 50; `modal::table`), and for a0 R = 250 … 2000 at
 //!   N = 437 (V1 = M c² a0 R/2, quadrature points `ModelB::default_points`, Δt scaled by
@@ -35,11 +36,40 @@
 //! **Fidelities.** quick: model A with Forest–Ruth at Δt = 5·10⁻³ √(m/κ) (the symplectic
 //! step the dissertation checked) on v = 0.005, 0.01, 0.03, 0.1, 0.2 c × 2 orientations; the
 //! Δt check at R = 10 d0 (same steps in units of √(m/κ)); model B at both N on the same
-//! speeds; ≈ 50 s of CPU. full: model A with RK4 at Δt = 1.6·10⁻³ √(m/κ) and 12 orientations on
+//! speeds. full: model A with RK4 at Δt = 1.6·10⁻³ √(m/κ) and 12 orientations on
 //! v = 0.002 … 0.2 c (Fig. 2.2's axis range is not in the text: 0.2 c is the plastic threshold
 //! of Fig. 2.9 at T = 0, and below 0.002 c one model-A run costs > 1 min of RK4), model B on
 //! 0.001 … 0.2 c, the Δt check at R = 20 d0, the size diagnostic at R = 10, 20, 40 d0 × 2
 //! orientations.
+//!
+//! **Findings** (quick; the full grid with 2 orientations and RK4 agrees where both ran).
+//! * Model B: e falls from 1.00000 (0.001 c) to 0.889 (0.2 c, N = 1189); 437 and 1189 modes
+//!   differ by ≤ 0.0018; the 1/√N line (N ≥ 200) puts N = 1189 0.0022 below N → ∞ at 0.1 c,
+//!   the 1/(a0 R) line puts a0 R = 500 0.005 above a0 → ∞. On the full grid e_1189 rises by
+//!   2·10⁻⁴ from 0.01 c to 0.02 c (N = 437: flat to 6·10⁻⁵), far below what a figure shows but
+//!   a rise (entry `e_B_falls_with_v` deviates at full fidelity only).
+//! * Above 0.1 c model A (R = 20 d0) is *more* elastic than model B: +0.020 at 0.1 c, +0.037
+//!   at 0.2 c (entry `A_matches_B_above_0_1c`, known deviation, with what was tried).
+//! * Below 0.05 c model A's e is set by which lattice points touch the wall: at 0.01 c the
+//!   orientations n = 1 … 12 span 0.9867–0.9997 (Forest–Ruth, `restitution scene`), and the
+//!   mean of two orientations is not monotone in v. The 12-orientation mean, 0.9931 ± 0.0014
+//!   (0.01 c) and 0.9955 ± 0.0009 (0.005 c), equals model B's (0.9918, 0.9970) within 0.0015:
+//!   at 20 d0 we find no low-speed gap.
+//! * The low-speed gap of Fig. 2.2 appears for a coarser disk: R = 10 d0 gives e_B − e_A =
+//!   0.060 at 0.01 c but 0.003 at 0.1 c (2 orientations), Fig. 2.2's description; the gap at
+//!   0.01 c shrinks to 0.005 at 20 d0 and 0.001 at 40 d0. At 0.01 c the wall force acts on an
+//!   arc of half-width ≈ √(2R/a0) ≈ 0.06 R, 2–3 boundary points of a 20 d0 disk and 1–2 of a
+//!   10 d0 disk: a lattice-discreteness effect, strongest where the contact is a point or two.
+//!   (At R = 10 d0, θ = π/72, e even rises with v, from 0.880 at 0.003 c to 0.972 at 0.02 c.)
+//!   Why the dissertation's 20 d0 disk behaved like our 10 d0 one is not found.
+//! * No neighbour changes at 0.2 c; the boundary-only wall changes e by < 10⁻¹¹ (the second
+//!   row of points sits ≈ 0.87 d0 higher, where e^{−a0 y} is e^{−22} smaller).
+//!
+//! **Cost.** quick: 34 runs, ≈ 36 s of CPU (measured `user` time; wall ≈ 70 s with other jobs
+//! on the machine). The full grid with 2 orientations (`run fig2_02 --full --samples 2`) took
+//! 23 min on 2 shared cores (2364 s of run time, of which 1429 s the 16 RK4 main runs); the
+//! dissertation's 12 orientations multiply the main runs by 6: ≈ 2.5 h of CPU on this shared
+//! machine (≈ 1 h on an idle one), not run.
 //!
 //! **Reference data:** `reference-data/fig2_02.json`.
 
@@ -333,6 +363,16 @@ impl Reproduction for Case {
             .filter_map(|(v, n)| e_a(runs, &main(v, n)).map(|e| (v, e)))
             .collect();
         let series_a = Series::from_samples("e model A", "e", &samples_a);
+        // The orientation spread: at low speed only a few lattice points touch the wall, and e
+        // depends on which.
+        for &v in &p.speeds_a {
+            let es: Vec<f64> = samples_a.iter().filter(|s| s.0 == v).map(|s| s.1).collect();
+            if es.len() > 1 {
+                let (lo, hi) = es.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &e| (a.min(e), b.max(e)));
+                out.notes
+                    .push(format!("Model A at v = {v}c: e from {lo:.4} to {hi:.4} over {} orientations.", es.len()));
+            }
+        }
         let b_series = |n: usize| {
             let s: Vec<(f64, f64)> =
                 p.speeds_b.iter().filter_map(|&v| b_get(runs, n, A0, v, "e").map(|e| (v, e))).collect();
