@@ -50,6 +50,9 @@
 //!   a rise (entry `e_B_falls_with_v` deviates at full fidelity only).
 //! * Above 0.1 c model A (R = 20 d0) is *more* elastic than model B: +0.020 at 0.1 c, +0.037
 //!   at 0.2 c (entry `A_matches_B_above_0_1c`, known deviation, with what was tried).
+//!   A 40 d0 disk stays above B at 0.05 c and 0.1 c (+0.008, +0.016) but drops to e = 0.758
+//!   at 0.2 c (θ = π/72, `restitution scene`): the larger lattice passes some threshold below
+//!   0.2 c that the 20 d0 disk does not (neighbour changes not counted there).
 //! * Below 0.05 c model A's e is set by which lattice points touch the wall: at 0.01 c the
 //!   orientations n = 1 … 12 span 0.9867–0.9997 (Forest–Ruth, `restitution scene`), and the
 //!   mean of two orientations is not monotone in v. The 12-orientation mean, 0.9931 ± 0.0014
@@ -65,7 +68,7 @@
 //! * No neighbour changes at 0.2 c; the boundary-only wall changes e by < 10⁻¹¹ (the second
 //!   row of points sits ≈ 0.87 d0 higher, where e^{−a0 y} is e^{−22} smaller).
 //!
-//! **Cost.** quick: 34 runs, ≈ 36 s of CPU (measured `user` time; wall ≈ 70 s with other jobs
+//! **Cost.** quick: 34 runs, ≈ 40 s of CPU (measured `user` time; wall ≈ 70 s with other jobs
 //! on the machine). The full grid with 2 orientations (`run fig2_02 --full --samples 2`) took
 //! 23 min on 2 shared cores (2364 s of run time, of which 1429 s the 16 RK4 main runs); the
 //! dissertation's 12 orientations multiply the main runs by 6: ≈ 2.5 h of CPU on this shared
