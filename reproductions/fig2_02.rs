@@ -55,9 +55,10 @@
 //!   0.2 c that the 20 d0 disk does not (neighbour changes not counted there).
 //! * Below 0.05 c model A's e is set by which lattice points touch the wall: at 0.01 c the
 //!   orientations n = 1 … 12 span 0.9867–0.9997 (Forest–Ruth, `restitution scene`), and the
-//!   mean of two orientations is not monotone in v. The 12-orientation mean, 0.9931 ± 0.0014
-//!   (0.01 c) and 0.9955 ± 0.0009 (0.005 c), equals model B's (0.9918, 0.9970) within 0.0015:
-//!   at 20 d0 we find no low-speed gap.
+//!   mean of two orientations is not monotone in v. The 12-orientation mean is monotone,
+//!   0.9955 ± 0.0009, 0.9931 ± 0.0014, 0.9896 ± 0.0017, 0.9876 ± 0.0006 at 0.005, 0.01, 0.02,
+//!   0.05 c, and equals model B's (0.9970, 0.9918, 0.9920, 0.9798) within 0.0025 up to 0.02 c:
+//!   at 20 d0 we find no low-speed gap; from 0.05 c on model A is above model B.
 //! * The low-speed gap of Fig. 2.2 appears for a coarser disk: R = 10 d0 gives e_B − e_A =
 //!   0.060 at 0.01 c but 0.003 at 0.1 c (2 orientations), Fig. 2.2's description; the gap at
 //!   0.01 c shrinks to 0.005 at 20 d0 and 0.001 at 40 d0. At 0.01 c the wall force acts on an
