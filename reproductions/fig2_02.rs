@@ -69,6 +69,11 @@
 //! * No neighbour changes at 0.2 c; the boundary-only wall changes e by < 10⁻¹¹ (the second
 //!   row of points sits ≈ 0.87 d0 higher, where e^{−a0 y} is e^{−22} smaller).
 //!
+//! The single-orientation and 12-orientation numbers quoted from `restitution scene` are
+//! `restitution preset model-a` edited to the run's R/d0 (`radius_over_d0`), θ = π n/72,
+//! v, a0 (V0 = a0 d0/2, start height 1 + 40/a0 + d0/4, `t_max` = gap/v + 60), Forest–Ruth at
+//! Δt = 5·10⁻³ d0/c; the same scenes `presets::model_a` builds for this case.
+//!
 //! **Cost.** quick: 34 runs, ≈ 40 s of CPU (measured `user` time; wall ≈ 70 s with other jobs
 //! on the machine). The full grid with 2 orientations (`run fig2_02 --full --samples 2`) took
 //! 23 min on 2 shared cores (2364 s of run time, of which 1429 s the 16 RK4 main runs); the
