@@ -6,13 +6,16 @@
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
 pub mod fig2_05;
+pub mod fig2_08;
+pub mod fig2_09;
+pub mod fig2_10;
 pub mod fig4_03;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
 /// Every case, in figure order.
 pub fn all() -> Vec<&'static dyn Reproduction> {
-    vec![&fig2_05::Case, &fig4_03::Case]
+    vec![&fig2_05::Case, &fig2_08::Case, &fig2_09::Case, &fig2_10::Case, &fig4_03::Case]
 }
 
 /// The case with id `id` (`fig2.5`, `fig2_05`, ...).
