@@ -102,6 +102,22 @@ impl Reproduction for Case {
             }
             curves.push(c);
         }
+        // Fig. 2.9's line from the same v_cr (fig2_09 runs the same sweep up to 0.22c).
+        let pts: Vec<(f64, f64, Option<f64>)> = vcr.iter().filter_map(|&(t, v, sd)| v.map(|v| (t, v, sd))).collect();
+        let (t, v): (Vec<f64>, Vec<f64>) = pts.iter().map(|p| (p.0, p.1)).unzip();
+        let sigma: Option<Vec<f64>> = pts.iter().map(|p| p.2.filter(|s| *s > 0.0)).collect();
+        if let Ok(f) = crate::fit::theory_fits::critical_speed_linear(&t, &v, sigma.as_deref(), super::fig2_09::FIT_RANGE, None)
+        {
+            out.notes.push(format!(
+                "v_cr (c) at T/T0 = {t:?}: {v:.4?} (bootstrap sd {:?}); Fig. 2.9's line: v_cr/c = ({:.3} ± {:.3}) T/T0 + ({:.4} ± {:.4}), chi2/dof {}",
+                pts.iter().map(|p| p.2.map(|s| (s * 1e4).round() / 1e4)).collect::<Vec<_>>(),
+                f.params[1].value,
+                f.params[1].stderr,
+                f.params[0].value,
+                f.params[0].stderr,
+                f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
+            ));
+        }
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
         let failed: Vec<&str> = runs.iter().filter(|r| r.result.is_err()).map(|r| r.spec.label.as_str()).collect();

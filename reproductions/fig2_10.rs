@@ -12,7 +12,10 @@
 //! point and the centre-of-mass velocity removed, Forest–Ruth at Δt = 5·10⁻³ √(m/κ)) at
 //! T/T0 = 0.03 and v = 0.22c, with positions recorded; and the same at v = 0.06c, about
 //! half of v_cr(0.03) (Fig. 2.9's case puts v_cr(0.03) near 0.12c), as the run below v_cr.
-//! The final configuration is taken when the disk has left the wall.
+//! The final configuration is taken when the disk has left the wall. One run at T = 0 and
+//! 0.3c (above the T = 0 threshold of Fig. 2.2) is the symmetric contrast for the
+//! asymmetry the caption ascribes to the initial velocity distribution (reported in the
+//! notes as the left–right imbalance of the folded triangles; the text gives no measure).
 //!
 //! **Changed topology, operationally.** The network's springs never break, so a changed
 //! neighbour structure is a fold: a point pushed through the bond of two neighbours, which
@@ -28,8 +31,8 @@
 //! **Plot.** The final positions of sample 0 at 0.22c, shifted by the centre-of-mass
 //! displacement, over the initial circle (square frame).
 //!
-//! **Fidelities.** quick: 2 thermal samples at each speed (4 runs, ~7 s of CPU); full: 10
-//! (Ch. 2.1.3), 20 runs.
+//! **Fidelities.** quick: 2 thermal samples at each speed and the T = 0 run (5 runs, ~6 s
+//! of CPU); full: 10 (Ch. 2.1.3), 21 runs.
 //!
 //! **Reference data:** `reference-data/fig2_10.json`.
 
@@ -46,12 +49,15 @@ const T: f64 = 0.03;
 const V_PLASTIC: f64 = 0.22;
 /// The run below v_cr, c.
 const V_BELOW: f64 = 0.06;
+/// The T = 0 contrast (symmetric initial state), c: plastic at T = 0 only above 0.2c (Fig. 2.2).
+const V_T0: f64 = 0.3;
 
 /// The case.
 pub struct Case;
 
-/// Per-run topology: (inverted triangles, new pairs closer than d0).
-fn topology(r: &RunResult, lat: &crate::lattice::Lattice) -> Result<Option<(f64, f64)>, String> {
+/// Per-run topology: (inverted triangles, new pairs closer than d0, left–right imbalance
+/// |N_L − N_R|/(N_L + N_R) of the inverted triangles about the centre of mass; NaN if none).
+fn topology(r: &RunResult, lat: &crate::lattice::Lattice) -> Result<Option<(f64, f64, f64)>, String> {
     let (Some(xi), Some(yi), Some(xf), Some(yf)) =
         (r.array("x_initial"), r.array("y_initial"), r.array("x_final"), r.array("y_final"))
     else {
@@ -63,10 +69,17 @@ fn topology(r: &RunResult, lat: &crate::lattice::Lattice) -> Result<Option<(f64,
     if xi.len() != lat.points.len() || off > 1e-9 {
         return Err(format!("{}: the rebuilt lattice does not match the scene's (offset {off:e})", r.spec.label));
     }
-    let inv = inverted_triangles(&lat.triangles, xf, yf).len() as f64;
+    let inverted = inverted_triangles(&lat.triangles, xf, yf);
+    let inv = inverted.len() as f64;
+    let cx = xf.iter().sum::<f64>() / xf.len() as f64;
+    let left = inverted
+        .iter()
+        .filter(|&&k| lat.triangles[k].iter().map(|&i| xf[i as usize]).sum::<f64>() / 3.0 < cx)
+        .count() as f64;
+    let imbalance = (2.0 * left - inv).abs() / inv;
     let bonds: Vec<(u32, u32)> = lat.bonds.iter().map(|b| (b.i, b.j)).collect();
     let c = count_changed_neighbours(&bonds, xf, yf, lat.spacing).map_err(|e| e.to_string())?;
-    Ok(Some((inv, c.formed as f64)))
+    Ok(Some((inv, c.formed as f64, imbalance)))
 }
 
 impl Reproduction for Case {
@@ -87,7 +100,12 @@ impl Reproduction for Case {
             Fidelity::Quick => 2,
             Fidelity::Full => samples(cfg),
         });
-        [V_PLASTIC, V_BELOW].iter().flat_map(|&v| (0..n).map(move |k| thermal_run(T, v, k, cfg.seed, true))).collect()
+        let mut runs: Vec<RunSpec> = [V_PLASTIC, V_BELOW]
+            .iter()
+            .flat_map(|&v| (0..n).map(move |k| thermal_run(T, v, k, cfg.seed, true)))
+            .collect();
+        runs.push(thermal_run(0.0, V_T0, 0, cfg.seed, true));
+        runs
     }
 
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
@@ -106,12 +124,16 @@ impl Reproduction for Case {
             ..Default::default()
         };
         for v in [V_PLASTIC, V_BELOW] {
-            let at: Vec<&RunResult> = runs.iter().filter(|r| r.spec.coord("v") == v).collect();
+            let at: Vec<&RunResult> = runs.iter().filter(|r| r.spec.coord("v") == v && r.spec.coord("T") == T).collect();
             let (mut inv, mut pairs, mut e, mut broken13, mut formed13) = (vec![], vec![], vec![], vec![], vec![]);
+            let mut asym = vec![];
             for r in &at {
-                if let Some((i, p)) = topology(r, &lat).map_err(fail)? {
+                if let Some((i, p, a)) = topology(r, &lat).map_err(fail)? {
                     inv.push((v, i));
                     pairs.push((v, p));
+                    if a.is_finite() {
+                        asym.push(a);
+                    }
                 }
                 e.extend(r.get("e").map(|x| (v, x)));
                 broken13.extend(r.get("neighbours_broken").map(|x| (v, x)));
@@ -122,6 +144,25 @@ impl Reproduction for Case {
             out.series.push(Series::from_samples(format!("e v={v}c"), "e", &e));
             out.series.push(Series::from_samples(format!("broken at 1.3 d0 v={v}c"), "count", &broken13));
             out.series.push(Series::from_samples(format!("formed at 1.3 d0 v={v}c"), "count", &formed13));
+            if !asym.is_empty() {
+                let m = asym.iter().sum::<f64>() / asym.len() as f64;
+                out.values.insert(format!("fold_imbalance v={v}c"), m);
+            }
+        }
+        // The symmetric contrast: the same lattice at T = 0 folds too at 0.3c.
+        if let Some(r) = runs.iter().find(|r| r.spec.coord("T") == 0.0) {
+            match topology(r, &lat).map_err(fail)? {
+                Some((i, _, a)) => {
+                    out.values.insert("fold_imbalance T=0 v=0.3c".into(), a);
+                    out.notes.push(format!(
+                        "left-right imbalance |N_L − N_R|/(N_L + N_R) of the folded triangles about the centre of mass: \
+                         {} at T = {T} m c², {V_PLASTIC}c (mean over samples) against {a:.3} at T = 0, {V_T0}c \
+                         ({i} folded triangles; the lattice's own orientation θ = π/72 is the only asymmetry there)",
+                        out.values.get(&format!("fold_imbalance v={V_PLASTIC}c")).map_or("-".into(), |m| format!("{m:.3}"))
+                    ));
+                }
+                None => out.notes.push("the T = 0 contrast run recorded no positions".into()),
+            }
         }
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
@@ -131,7 +172,9 @@ impl Reproduction for Case {
         }
         // The plot: sample 0 at 0.22c, final positions relative to the centre of mass over
         // the initial circle about the initial centre of mass.
-        let shown = runs.iter().find(|r| r.spec.coord("v") == V_PLASTIC && r.spec.coord("sample") == 0.0);
+        let shown = runs
+            .iter()
+            .find(|r| r.spec.coord("T") == T && r.spec.coord("v") == V_PLASTIC && r.spec.coord("sample") == 0.0);
         if let Some((xi, yi, xf, yf)) = shown.and_then(|r| {
             Some((r.array("x_initial")?, r.array("y_initial")?, r.array("x_final")?, r.array("y_final")?))
         }) {
