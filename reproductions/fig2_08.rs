@@ -24,8 +24,9 @@
 //! highest T and speed).
 //!
 //! **Fidelities.** quick: 1 sample, v = 0.04, 0.08, 0.12, 0.16, 0.22, 0.3 c (24 runs,
-//! ~40 s of CPU); full: 10 samples (Ch. 2.1.3), 15 speeds 0.04 … 0.3c (600 runs at
-//! ~1.7 s: ~17 min of CPU, ~9 min on 2 free cores).
+//! ~1.1 s of CPU each: ~26 s); full: 10 samples (Ch. 2.1.3), 15 speeds 0.04 … 0.3c
+//! (600 runs: ~11 min of CPU, ~6 min on 2 free cores; 37 min wall when it was run, on 2
+//! cores shared with three other sweeps).
 //!
 //! **Reference data:** `reference-data/fig2_08.json`.
 
@@ -138,19 +139,10 @@ impl Reproduction for Case {
                 _ => out.notes.push(format!("v/v_cr = {x} is not inside every curve: not compared")),
             }
         }
-        // With one thermal sample per point the sample-to-sample scatter of e above v_cr
-        // (~30 %) is larger than the collapse band: the spread is then reported, not judged.
-        if spread.is_finite() && super::fig2_09::samples(cfg) >= 2 {
+        // With one thermal sample per point (quick) the spread also carries the ~30 %
+        // sample-to-sample scatter of e above v_cr; at full fidelity (10) that is ~10 %.
+        if spread.is_finite() {
             out.values.insert("collapse_spread".into(), spread);
-        } else if spread.is_finite() {
-            out.values.insert("collapse_spread_one_sample".into(), spread);
-            out.pending.insert(
-                "collapse_spread".into(),
-                format!(
-                    "needs >= 2 thermal samples per point (this run has 1; full fidelity has 10): one sample's e \
-                     scatters by ~30 % above v_cr, more than the band; the one-sample spread is {spread:.3}"
-                ),
-            );
         }
         // The slope above v_cr, with Eq. 2.8's and the dissertation's exponents for comparison.
         match power_law_slope(&px, &py, None, None, None) {

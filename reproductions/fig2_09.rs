@@ -32,9 +32,11 @@
 //! (weighted by the bootstrap σ when there are ≥ 2 samples, else unweighted with the
 //! residual scatter as σ). `linear_rms_residual` = rms residual of the line / mean v_cr.
 //!
-//! **Fidelities.** quick: 1 sample, v = 0.04, 0.08, 0.12, 0.16, 0.22 c (20 runs, ~35 s of
-//! CPU); full: 10 samples (Ch. 2.1.3), v = 0.04, 0.06, 0.08 … 0.14 (steps of 0.01), 0.16,
-//! 0.18, 0.2, 0.22 c (13 speeds, 520 runs, ~1.7 s each: ~15 min of CPU).
+//! **Fidelities.** quick: 1 sample, v = 0.04, 0.08, 0.12, 0.16, 0.22 c (20 runs, ~1.1 s
+//! of CPU each: ~22 s); full: 10 samples (Ch. 2.1.3), v = 0.04, 0.06, 0.08 … 0.14 (steps
+//! of 0.01), 0.16, 0.18, 0.2, 0.22 c (13 speeds, 520 runs: ~10 min of CPU). The full runs
+//! are the v ≤ 0.22c part of Fig. 2.8's full sweep (same scenes and seeds), so the two
+//! cases' full v_cr agree exactly.
 //!
 //! **Reference data:** `reference-data/fig2_09.json`.
 
