@@ -107,7 +107,8 @@ impl Reproduction for Case {
         let pts: Vec<(f64, f64, Option<f64>)> = vcr.iter().filter_map(|&(t, v, sd)| v.map(|v| (t, v, sd))).collect();
         let (t, v): (Vec<f64>, Vec<f64>) = pts.iter().map(|p| (p.0, p.1)).unzip();
         let sigma: Option<Vec<f64>> = pts.iter().map(|p| p.2.filter(|s| *s > 0.0)).collect();
-        if let Ok(f) = crate::fit::theory_fits::critical_speed_linear(&t, &v, sigma.as_deref(), super::fig2_09::FIT_RANGE, None)
+        if let Ok(f) =
+            crate::fit::theory_fits::critical_speed_linear(&t, &v, sigma.as_deref(), super::fig2_09::FIT_RANGE, None)
         {
             out.notes.push(format!(
                 "v_cr (c) at T/T0 = {t:?}: {v:.4?} (bootstrap sd {:?}); Fig. 2.9's line: v_cr/c = ({:.3} ± {:.3}) T/T0 + ({:.4} ± {:.4}), chi2/dof {}",

@@ -36,14 +36,17 @@
 //! of CPU each: ~22 s); full: 10 samples (Ch. 2.1.3), v = 0.04, 0.06, 0.08 … 0.14 (steps
 //! of 0.01), 0.16, 0.18, 0.2, 0.22 c (13 speeds, 520 runs: ~10 min of CPU). The full runs
 //! are the v ≤ 0.22c part of Fig. 2.8's full sweep (same scenes and seeds), so the two
-//! cases' full v_cr agree exactly.
+//! cases' full v_cr agree exactly; `fig2_08` notes this line from its own full runs
+//! (run once: v_cr = 0.139, 0.121, 0.095, 0.082 c, bootstrap σ ≈ 0.004 c; a = −2.03 ± 0.19,
+//! b = 0.180 ± 0.006, χ²/dof = 0.77). This case's own full run was not completed (the
+//! machine was shared; ~10 min of CPU).
 //!
 //! **Reference data:** `reference-data/fig2_09.json`.
 
 use crate::fit::theory_fits::critical_speed_linear;
 use crate::harness::stats::Point;
 use crate::harness::{
-    Curve, FitParam, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+    Curve, Fidelity, FitParam, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
     Series,
 };
 use crate::integrate::Method;
@@ -77,9 +80,7 @@ pub struct Case;
 pub fn speeds(fidelity: Fidelity, upto: f64) -> Vec<f64> {
     let all: Vec<f64> = match fidelity {
         Fidelity::Quick => vec![0.04, 0.08, 0.12, 0.16, 0.22, 0.3],
-        Fidelity::Full => vec![
-            0.04, 0.06, 0.08, 0.09, 0.10, 0.11, 0.12, 0.13, 0.14, 0.16, 0.18, 0.2, 0.22, 0.25, 0.3,
-        ],
+        Fidelity::Full => vec![0.04, 0.06, 0.08, 0.09, 0.10, 0.11, 0.12, 0.13, 0.14, 0.16, 0.18, 0.2, 0.22, 0.25, 0.3],
     };
     all.into_iter().filter(|&v| v <= upto + 1e-12).collect()
 }
@@ -197,9 +198,9 @@ pub fn critical_speeds(runs: &[RunResult], seed: u64, out: &mut Outcome) -> Vec<
             Some(v) => {
                 out.values.insert(format!("v_cr T/T0={t}"), v);
             }
-            None => out.notes.push(format!(
-                "T/T0 = {t}: e never falls below {DROP_FRACTION} e(v = {V_REF}c) on the grid: no v_cr"
-            )),
+            None => out
+                .notes
+                .push(format!("T/T0 = {t}: e never falls below {DROP_FRACTION} e(v = {V_REF}c) on the grid: no v_cr")),
         }
         res.push((t, vcr, sd));
     }
@@ -236,9 +237,7 @@ impl Reproduction for Case {
         let vcr = critical_speeds(runs, cfg.seed, &mut out);
         let points: Vec<Point> = vcr
             .iter()
-            .filter_map(|&(t, v, sd)| {
-                v.map(|v| Point { x: t, n: samples(cfg), mean: v, sd, se: sd })
-            })
+            .filter_map(|&(t, v, sd)| v.map(|v| Point { x: t, n: samples(cfg), mean: v, sd, se: sd }))
             .collect();
         out.series.push(Series { name: "v_cr".into(), quantity: "v_cr (c)".into(), points: points.clone() });
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);

@@ -65,17 +65,17 @@ fn topology(r: &RunResult, lat: &crate::lattice::Lattice) -> Result<Option<(f64,
     };
     // The rebuilt lattice must be the scene's, point for point (up to the disk's offset).
     let (dx, dy) = (xi[0] - lat.points[0][0], yi[0] - lat.points[0][1]);
-    let off = lat.points.iter().enumerate().map(|(i, p)| (xi[i] - p[0] - dx).hypot(yi[i] - p[1] - dy)).fold(0.0, f64::max);
+    let off =
+        lat.points.iter().enumerate().map(|(i, p)| (xi[i] - p[0] - dx).hypot(yi[i] - p[1] - dy)).fold(0.0, f64::max);
     if xi.len() != lat.points.len() || off > 1e-9 {
         return Err(format!("{}: the rebuilt lattice does not match the scene's (offset {off:e})", r.spec.label));
     }
     let inverted = inverted_triangles(&lat.triangles, xf, yf);
     let inv = inverted.len() as f64;
     let cx = xf.iter().sum::<f64>() / xf.len() as f64;
-    let left = inverted
-        .iter()
-        .filter(|&&k| lat.triangles[k].iter().map(|&i| xf[i as usize]).sum::<f64>() / 3.0 < cx)
-        .count() as f64;
+    let left =
+        inverted.iter().filter(|&&k| lat.triangles[k].iter().map(|&i| xf[i as usize]).sum::<f64>() / 3.0 < cx).count()
+            as f64;
     let imbalance = (2.0 * left - inv).abs() / inv;
     let bonds: Vec<(u32, u32)> = lat.bonds.iter().map(|b| (b.i, b.j)).collect();
     let c = count_changed_neighbours(&bonds, xf, yf, lat.spacing).map_err(|e| e.to_string())?;
@@ -110,7 +110,8 @@ impl Reproduction for Case {
 
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut lat = crate::lattice::triangular_disk(R_OVER_D0, 1.0 / R_OVER_D0, THETA).map_err(|e| fail(e.to_string()))?;
+        let mut lat =
+            crate::lattice::triangular_disk(R_OVER_D0, 1.0 / R_OVER_D0, THETA).map_err(|e| fail(e.to_string()))?;
         lat.renumber_for_locality();
         let mut out = Outcome {
             plot: PlotSpec {
@@ -124,7 +125,8 @@ impl Reproduction for Case {
             ..Default::default()
         };
         for v in [V_PLASTIC, V_BELOW] {
-            let at: Vec<&RunResult> = runs.iter().filter(|r| r.spec.coord("v") == v && r.spec.coord("T") == T).collect();
+            let at: Vec<&RunResult> =
+                runs.iter().filter(|r| r.spec.coord("v") == v && r.spec.coord("T") == T).collect();
             let (mut inv, mut pairs, mut e, mut broken13, mut formed13) = (vec![], vec![], vec![], vec![], vec![]);
             let mut asym = vec![];
             for r in &at {
