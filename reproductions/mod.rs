@@ -6,13 +6,15 @@
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
 pub mod fig2_05;
+pub mod fig2_06;
+pub mod fig2_07;
 pub mod fig4_03;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
 /// Every case, in figure order.
 pub fn all() -> Vec<&'static dyn Reproduction> {
-    vec![&fig2_05::Case, &fig4_03::Case]
+    vec![&fig2_05::Case, &fig2_06::Case, &fig2_07::Case, &fig4_03::Case]
 }
 
 /// The case with id `id` (`fig2.5`, `fig2_05`, ...).

@@ -23,7 +23,7 @@ macro_rules! cases {
     };
 }
 
-cases!(fig2_05, fig4_03);
+cases!(fig2_05, fig2_06, fig2_07, fig4_03);
 
 #[test]
 fn every_case_has_reference_data_and_a_test() {
