@@ -28,7 +28,15 @@
 //! * `shift_z_max`: max over v of |⟨e⟩_T − e_0| / se — the shift against its own standard
 //!   error (consistent with zero?);
 //! * `shift_over_e_range`: max |shift| over the range of e_0 over the speeds — small on the
-//!   scale of Fig. 2.2's variation.
+//!   scale of Fig. 2.2's variation;
+//! * `shift_z_max_fast`: the z test at v_i ≥ 0.05 c ("for large impact velocity ... we do
+//!   not observe any definite temperature effect in model B");
+//! * `mean_e_slowest_minus_2se`: ⟨e⟩ − 2 se ≤ 1 at the slowest speed ("... though the
+//!   average is less than 1").
+//!
+//! The first-order perturbative estimate of `fig2_07` (each sample's energy transfer is
+//! the T = 0 transfer plus a term odd in the Gibbs amplitudes) predicts no shift at first
+//! order in v_th, only at order T.
 //!
 //! **Fidelities.** quick: 16 samples at v_i = 0.002, 0.01, 0.05 c (≈ 50 impacts).
 //! full: 120 samples (the text's number) at v_i = 0.001, 0.002, 0.005, 0.01, 0.02, 0.05,
@@ -138,7 +146,12 @@ pub(crate) fn common(ens: &[Ensemble], runs: &[RunResult], out: &mut Outcome) {
     if let Some(s) = ens.first() {
         let above = s.e.iter().filter(|&&e| e > 1.0).count();
         out.values.insert("samples_above_1_slowest".into(), above as f64);
-        out.values.insert("mean_e_slowest".into(), s.mean_sd().map_or(f64::NAN, |m| m.0));
+        // "... though the average is less than 1": ⟨e⟩ − 2 se, the lower end of the mean's
+        // ~95 % interval (e_0 is within 10⁻⁵ of 1 there, so ⟨e⟩ itself can land on either side).
+        if let Some(p) = Point::reduce(s.v, &s.e) {
+            out.values.insert("mean_e_slowest".into(), p.mean);
+            out.values.insert("mean_e_slowest_minus_2se".into(), p.mean - 2.0 * p.se.unwrap_or(f64::NAN));
+        }
     }
     for s in ens {
         let above = s.e.iter().filter(|&&e| e > 1.0).count();
