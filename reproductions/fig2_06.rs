@@ -38,7 +38,10 @@
 //! the T = 0 transfer plus a term odd in the Gibbs amplitudes) predicts no shift at first
 //! order in v_th, only at order T.
 //!
-//! **Fidelities.** quick: 16 samples at v_i = 0.002, 0.01, 0.05 c (≈ 50 impacts).
+//! The fastest T = 0 impact is repeated at Δt/2 (`dt_sensitivity`, the change of e in units
+//! of v_th/v).
+//!
+//! **Fidelities.** quick: 16 samples at v_i = 0.002, 0.01, 0.05, 0.2 c (69 impacts).
 //! full: 120 samples (the text's number) at v_i = 0.001, 0.002, 0.005, 0.01, 0.02, 0.05,
 //! 0.1, 0.2 c — Fig. 2.2's range below the plastic threshold 0.2 c; the figure's own speeds
 //! are not in the text. `fig2_07` defines exactly the same runs (its own cache).
@@ -65,7 +68,7 @@ pub(crate) struct Plan {
 
 pub(crate) fn plan(cfg: &RunConfig) -> Plan {
     match cfg.fidelity {
-        Fidelity::Quick => Plan { speeds: vec![0.002, 0.01, 0.05], samples: cfg.samples_or(16) as u64 },
+        Fidelity::Quick => Plan { speeds: vec![0.002, 0.01, 0.05, 0.2], samples: cfg.samples_or(16) as u64 },
         Fidelity::Full => {
             Plan { speeds: vec![0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2], samples: cfg.samples_or(120) as u64 }
         }
@@ -121,7 +124,8 @@ pub(crate) fn ensembles(cfg: &RunConfig, runs: &[RunResult]) -> Vec<Ensemble> {
         .speeds
         .iter()
         .map(|&v| {
-            let at: Vec<&RunResult> = runs.iter().filter(|r| r.spec.coord("v") == v).collect();
+            let at: Vec<&RunResult> =
+                runs.iter().filter(|r| r.spec.coord("v") == v && !r.spec.label.starts_with("dtcheck_")).collect();
             let e0 = at.iter().find(|r| r.spec.coord("T") == 0.0).and_then(|r| r.get("e"));
             let hot: Vec<&&RunResult> = at.iter().filter(|r| r.spec.coord("T") > 0.0).collect();
             let e: Vec<f64> = hot.iter().filter_map(|r| r.get("e")).collect();
@@ -182,11 +186,23 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        thermal_runs(cfg)
+        let mut runs = thermal_runs(cfg);
+        // The fastest T = 0 impact again at Δt/2: how much the dissertation's step moves e.
+        let v = plan(cfg).speeds.iter().copied().fold(0.0, f64::max);
+        let model = ModelB { dt: 0.5 * ModelB::n437().dt, ..ModelB::n437() };
+        let coords = BTreeMap::from([("v".into(), v), ("T".into(), 0.0), ("dt".into(), model.dt)]);
+        let run = ImpactRun { trace_every: 0, ..ImpactRun::at(v) };
+        runs.push(RunSpec { label: format!("dtcheck_v{v}_T0"), coords, job: Job::modal_impact(model, run) });
+        runs
     }
 
     fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let ens = ensembles(cfg, runs);
+        // Δt check: |e(Δt) − e(Δt/2)| at the fastest speed, in units of the thermal scale v_th/v.
+        let dt_check = runs
+            .iter()
+            .find(|r| r.spec.label.starts_with("dtcheck_"))
+            .and_then(|r| Some((r.spec.coord("v"), r.get("e")?, ens.last()?.e0?)));
         let mut out = Outcome {
             plot: PlotSpec {
                 x_label: "impact speed v_i (c)".into(),
@@ -197,6 +213,13 @@ impl Reproduction for Case {
             },
             ..Default::default()
         };
+        if let Some((v, half, full)) = dt_check {
+            out.values.insert("dt_sensitivity".into(), (full - half).abs() / (TEMPERATURE.sqrt() / v));
+            out.notes.push(format!(
+                "Δt check at v = {v} c, T = 0: e = {full:.8} at Δt = 5e-3 R/c, {half:.8} at 2.5e-3 R/c (|Δe| = {:.1e}).",
+                (full - half).abs()
+            ));
+        }
         // Shift series: the mean of e_k − e_0 over samples, its sd and standard error.
         let shifts: Vec<(f64, f64)> = ens
             .iter()

@@ -8,7 +8,7 @@
 //! **Simulated.** Exactly the runs of `fig2_06` (`fig2_06::thermal_runs`: model B,
 //! N = 437, per speed one T = 0 impact and the Gibbs samples k = 0 … n − 1 with seeds
 //! `initial::sample_seed(cfg.seed, k)`, default `ThermalConvention::Gibbs`); they are
-//! cached under this case's id too, so the cost is paid twice — the quick tier is ≈ 50
+//! cached under this case's id too, so the cost is paid twice — the quick tier is 68
 //! impacts a case.
 //!
 //! **Reduced.** sd(v) = √⟨(e − ⟨e⟩)²⟩ with the 1/n of the printed formula; its standard
@@ -37,7 +37,7 @@
 //! σ = 2 sd se(sd), standard errors × max(1, √(chi2/dof)) (the constant C is an
 //! approximation). `thermal_prefactor` = A, `second_order_c2` = C².
 //!
-//! **Fidelities.** As `fig2_06`: quick 16 samples at 0.002, 0.01, 0.05 c; full 120 samples
+//! **Fidelities.** As `fig2_06`: quick 16 samples at 0.002, 0.01, 0.05, 0.2 c; full 120 samples
 //! at 0.001 … 0.2 c (8 speeds).
 //!
 //! **Reference data:** `reference-data/fig2_07.json`.
