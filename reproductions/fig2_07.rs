@@ -149,18 +149,17 @@ impl Reproduction for Case {
                 let c = c2.max(0.0).sqrt();
                 let xs: Vec<f64> = est.iter().map(|q| q.0).collect();
                 let ys = |g: &dyn Fn(f64) -> f64| xs.iter().map(|&v| g(v)).collect::<Vec<f64>>();
+                // The two terms are drawn where they are within a decade of the smallest sd
+                // (the log axis would otherwise span the negligible tail of each).
+                let floor = 0.1 * est.iter().map(|q| q.2).fold(f64::INFINITY, f64::min);
+                let part = |name: String, g: &dyn Fn(f64) -> f64| {
+                    let (x, y): (Vec<f64>, Vec<f64>) = xs.iter().map(|&v| (v, g(v))).filter(|p| p.1 >= floor).unzip();
+                    Curve::line(name, x, y)
+                };
                 out.curves.push(Curve::line("fit, both terms", xs.clone(), ys(&|v| var(v, a2, c2).max(0.0).sqrt())));
-                out.curves.push(Curve::line(
-                    format!("{a:.2} (v_th/v)√(1−e_0²)/e_0"),
-                    xs.clone(),
-                    ys(&|v| a * first(v)),
-                ));
+                out.curves.push(part(format!("{a:.2} (v_th/v)√(1−e_0²)/e_0"), &|v| a * first(v)));
                 if c > 0.0 {
-                    out.curves.push(Curve::line(
-                        format!("{c:.3} (v_th/v)²"),
-                        xs.clone(),
-                        ys(&|v| c * (v_th / v).powi(2)),
-                    ));
+                    out.curves.push(part(format!("{c:.3} (v_th/v)²"), &|v| c * (v_th / v).powi(2)));
                 }
             }
             Err(e) => out.notes.push(format!("thermal fit failed: {e}")),
