@@ -9,6 +9,8 @@ pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
 pub mod fig2_05;
+pub mod fig2_06;
+pub mod fig2_07;
 pub mod fig2_08;
 pub mod fig2_09;
 pub mod fig2_10;
@@ -18,7 +20,7 @@ use crate::harness::{normalize_id, HarnessError, Reproduction};
 
 /// Every case, in figure order.
 pub fn all() -> Vec<&'static dyn Reproduction> {
-    vec![&fig2_02::Case, &fig2_03::Case, &fig2_04::Case, &fig2_05::Case, &fig2_08::Case, &fig2_09::Case, &fig2_10::Case, &fig4_03::Case]
+    vec![&fig2_02::Case, &fig2_03::Case, &fig2_04::Case, &fig2_05::Case, &fig2_06::Case, &fig2_07::Case, &fig2_08::Case, &fig2_09::Case, &fig2_10::Case, &fig4_03::Case]
 }
 
 /// The case with id `id` (`fig2.5`, `fig2_05`, ...).
