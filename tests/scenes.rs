@@ -130,3 +130,16 @@ fn ensembles_do_not_depend_on_the_thread_count() {
     // Different seeds give different lattices, hence different answers.
     assert_ne!(a[0].as_ref().unwrap().e, a[1].as_ref().unwrap().e);
 }
+
+/// A run shorter than the energy-check interval (200 steps) used to return e from a state
+/// whose energy had grown 40-fold (RK4 at Δt = 1.2 √(m/κ), found by
+/// `examples/stability_limits.rs`): the final state must pass the checks too.
+#[test]
+fn a_short_unstable_run_is_caught_at_its_end() {
+    let scene = restitution::scene::presets::model_a(0.1, std::f64::consts::PI / 72.0, 100.0, 10.0, Method::Rk4, 0.12);
+    match restitution::harness::Job::impact(scene).run() {
+        Err(SimError::BlowUp(_)) => {}
+        Ok((o, _)) => panic!("returned numbers with energy error {:?}", o.get("energy_error")),
+        Err(e) => panic!("unexpected error {e}"),
+    }
+}
