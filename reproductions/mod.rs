@@ -20,7 +20,18 @@ use crate::harness::{normalize_id, HarnessError, Reproduction};
 
 /// Every case, in figure order.
 pub fn all() -> Vec<&'static dyn Reproduction> {
-    vec![&fig2_02::Case, &fig2_03::Case, &fig2_04::Case, &fig2_05::Case, &fig2_06::Case, &fig2_07::Case, &fig2_08::Case, &fig2_09::Case, &fig2_10::Case, &fig4_03::Case]
+    vec![
+        &fig2_02::Case,
+        &fig2_03::Case,
+        &fig2_04::Case,
+        &fig2_05::Case,
+        &fig2_06::Case,
+        &fig2_07::Case,
+        &fig2_08::Case,
+        &fig2_09::Case,
+        &fig2_10::Case,
+        &fig4_03::Case,
+    ]
 }
 
 /// The case with id `id` (`fig2.5`, `fig2_05`, ...).
