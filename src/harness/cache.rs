@@ -18,7 +18,9 @@
 use super::{Arrays, CaseResult, Fidelity, HarnessError, Observables, RunConfig, RunResult, RunSpec};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
 /// What one run file holds.
@@ -169,6 +171,35 @@ impl Cache {
             }
         }
         RunResult { spec, result, arrays, wall_s, cached: false }
+    }
+
+    /// As [`Cache::run`], for a pooled case (`ns` = `pool/<name>`): within this process each
+    /// distinct run (same key) is looked up or computed once, by whichever case asks first;
+    /// a case asking while it is being computed waits for it. So two cases of one pool
+    /// running at the same time (the test binary's threads) share the work.
+    pub fn run_shared(&self, ns: &str, cfg: &RunConfig, spec: RunSpec) -> RunResult {
+        type Slot = Arc<OnceLock<(Result<Observables, String>, Arrays, f64, bool)>>;
+        static MEMO: OnceLock<Mutex<HashMap<String, Slot>>> = OnceLock::new();
+        let key = format!(
+            "{}:{}",
+            self.root.as_deref().map(|p| p.display().to_string()).unwrap_or_default(),
+            Self::key(ns, cfg, &spec)
+        );
+        let slot: Slot = {
+            let mut map = MEMO.get_or_init(Default::default).lock().unwrap_or_else(|p| p.into_inner());
+            Arc::clone(map.entry(key).or_default())
+        };
+        let mut first = false;
+        let (result, arrays, wall_s, cached) = slot
+            .get_or_init(|| {
+                first = true;
+                let r = self.run(ns, cfg, spec.clone());
+                (r.result, r.arrays, r.wall_s, r.cached)
+            })
+            .clone();
+        // A case handed a run another case computed sees it as cached (with its cost, as a
+        // run loaded from disk does).
+        RunResult { spec, result, arrays, wall_s, cached: cached || !first }
     }
 
     fn case_path(&self, id: &str, fidelity: Fidelity) -> Option<PathBuf> {

@@ -281,6 +281,25 @@ pub trait Reproduction: Sync {
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec>;
     /// Reduces the runs (in the order of [`Reproduction::runs`]) to an outcome.
     fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError>;
+    /// The run pool this case shares with others (`ch4_oblique`), or `None` (the default)
+    /// for runs of its own.
+    ///
+    /// Cases whose figures come from the same simulations (Figs 4.5–4.7 plot e and β of one
+    /// set of impacts) name one pool: a run is then cached under `results/pool/<pool>/` and
+    /// keyed on the pool instead of the case id, and within one process it is computed once
+    /// and handed to every case that asks for it ([`Cache::run`]). Inside a pool a label
+    /// must always name the same job; a different job under a known label is rerun.
+    fn pool(&self) -> Option<&'static str> {
+        None
+    }
+}
+
+/// The cache namespace of a case's runs: `pool/<pool>` for a pooled case, else its id.
+pub fn run_namespace(case: &dyn Reproduction) -> String {
+    match case.pool() {
+        Some(p) => format!("pool/{p}"),
+        None => case.id().to_string(),
+    }
 }
 
 /// Normalises an id: `fig4.6`, `fig4_6`, `Fig4_06` all give `fig4_06`; `None` if it does
@@ -370,7 +389,8 @@ impl CaseResult {
 /// Whether every run of `case` at `cfg` is in `cache` with a matching key (made by this
 /// simulator from the same job): executing it then costs only the reduction.
 pub fn fully_cached(case: &dyn Reproduction, cfg: &RunConfig, cache: &Cache) -> bool {
-    cache.root().is_some() && case.runs(cfg).iter().all(|spec| cache.lookup(case.id(), cfg, spec).is_some())
+    let ns = run_namespace(case);
+    cache.root().is_some() && case.runs(cfg).iter().all(|spec| cache.lookup(&ns, cfg, spec).is_some())
 }
 
 /// Runs a case: its runs in parallel through `cache` (on the current rayon pool), then
@@ -396,10 +416,12 @@ pub fn execute(
             });
         }
     }
+    let ns = run_namespace(case);
+    let shared = case.pool().is_some();
     let results: Vec<RunResult> = specs
         .into_par_iter()
         .map(|spec| {
-            let r = cache.run(case.id(), cfg, spec);
+            let r = if shared { cache.run_shared(&ns, cfg, spec) } else { cache.run(&ns, cfg, spec) };
             progress(&r);
             r
         })

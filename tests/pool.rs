@@ -1,0 +1,75 @@
+//! Run pools: cases that plot the same simulations (Figs 4.5–4.7) share their runs, on disk
+//! and within one process.
+
+use restitution::harness::{
+    execute, Cache, Fidelity, HarnessError, Job, Outcome, ReferenceData, Reproduction, RunConfig, RunResult, RunSpec,
+};
+use restitution::integrate::Method;
+use restitution::scene::presets::model_a;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+struct Pooled(&'static str);
+
+impl Reproduction for Pooled {
+    fn id(&self) -> &'static str {
+        self.0
+    }
+    fn title(&self) -> &'static str {
+        "pool test"
+    }
+    fn claim(&self) -> &'static str {
+        "two cases, one set of runs"
+    }
+    fn runs(&self, _cfg: &RunConfig) -> Vec<RunSpec> {
+        // A 5 d0 disk (91 points): a few milliseconds per impact.
+        [0.05, 0.1]
+            .iter()
+            .map(|&v| RunSpec {
+                label: format!("v{v}"),
+                coords: BTreeMap::from([("v".to_string(), v)]),
+                job: Job::impact(model_a(v, 0.0, 500.0, 5.0, Method::ForestRuth, 2e-3)),
+            })
+            .collect()
+    }
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let mut out = Outcome::default();
+        for r in runs {
+            let e = r.result.as_ref().map_err(|e| HarnessError::Reduce { id: self.0.into(), reason: e.clone() })?["e"];
+            out.values.insert(r.spec.label.clone(), e);
+        }
+        Ok(out)
+    }
+    fn pool(&self) -> Option<&'static str> {
+        Some("pool_test")
+    }
+}
+
+fn reference(id: &str) -> ReferenceData {
+    let text = format!(
+        r#"{{"id": "{id}", "title": "pool test", "source": "none", "entries": {{"e": {{
+            "quantity": "v0.1", "value": 0.9, "band": [0.0, 2.0], "why": "any bounce",
+            "source": {{"chapter": "none", "locator": "none", "quote": "none"}} }} }} }}"#
+    );
+    ReferenceData::parse(Path::new(&format!("{id}.json")), &text).expect("a valid reference")
+}
+
+#[test]
+fn two_cases_of_one_pool_compute_each_run_once_and_store_it_under_the_pool() {
+    let dir = std::env::temp_dir().join(format!("restitution-pool-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let cache = Cache::at(&dir);
+    let cfg = RunConfig::new(Fidelity::Quick);
+    let a = execute(&Pooled("fig9_01"), &reference("fig9_01"), &cfg, &cache, &|_| {}).unwrap();
+    let b = execute(&Pooled("fig9_02"), &reference("fig9_02"), &cfg, &cache, &|_| {}).unwrap();
+    assert_eq!(a.cached_runs, 0, "the first case computes");
+    assert_eq!(b.cached_runs, 2, "the second is handed the first one's runs");
+    assert_eq!(a.outcome.values, b.outcome.values);
+    assert!(dir.join("pool/pool_test/quick/s1/v0.1.json").is_file(), "stored under the pool");
+    assert!(!dir.join("fig9_01").exists(), "not under the case id");
+    // A fresh process (no memo) finds them on disk: simulate with a cache at the same root
+    // read through the non-shared path.
+    let spec = Pooled("fig9_03").runs(&cfg).remove(0);
+    assert!(cache.lookup("pool/pool_test", &cfg, &spec).is_some());
+    let _ = std::fs::remove_dir_all(&dir);
+}
