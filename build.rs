@@ -5,12 +5,16 @@
 //! simulated run: `src/theory`, `src/fit`, `src/report` and the harness apart from
 //! `src/harness/jobs.rs` (a run is cached before any theory, fit or verdict is applied, and
 //! reductions are recomputed from the cached observables on every `run`/`report`),
-//! `src/main.rs` and `src/bench.rs`. FNV-1a 64 over the
-//! sorted relative paths and contents: a change detector, not a security hash.
+//! `src/main.rs`, `src/bench.rs`, and `src/scene/presets.rs` (a preset only builds a
+//! `SceneSpec`, and the whole spec is part of a run's job, hence of its key). Comment lines
+//! (trimmed start `//`, so also doc comments) and blank lines are left out, so documenting
+//! the simulator does not invalidate the committed full-fidelity runs. FNV-1a 64 over the
+//! sorted relative paths and the remaining lines: a change detector, not a security hash.
 
 use std::path::{Path, PathBuf};
 
-const EXCLUDED: [&str; 5] = ["src/theory", "src/fit", "src/report", "src/main.rs", "src/bench.rs"];
+const EXCLUDED: [&str; 6] =
+    ["src/theory", "src/fit", "src/report", "src/main.rs", "src/bench.rs", "src/scene/presets.rs"];
 /// Files of excluded-by-default directories that do produce run results.
 const HARNESS_KEPT: [&str; 1] = ["src/harness/jobs.rs"];
 
@@ -50,7 +54,11 @@ fn main() {
     for f in &files {
         fnv(&mut h, f.to_string_lossy().replace('\\', "/").as_bytes());
         fnv(&mut h, &[0]);
-        fnv(&mut h, &std::fs::read(f).unwrap_or_default());
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        for line in text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("//")) {
+            fnv(&mut h, line.as_bytes());
+            fnv(&mut h, b"\n");
+        }
         fnv(&mut h, &[0]);
     }
     println!("cargo:rustc-env=RESTITUTION_SIM_HASH={h:016x}");

@@ -173,10 +173,7 @@ pub fn run_impact(
     // The final state passes the same checks as the periodic ones: a run shorter than the
     // check interval (a large Δt) must not return a number from a state that blew up.
     sim.check_finite()?;
-    if sim.checks.energy_every > 0 {
-        sim.check_energy()?;
-    }
-    let energy_end = sim.energy()?;
+    let energy_end = if sim.checks.energy_every > 0 { sim.check_energy()? } else { sim.energy()? };
     let rel_end = ((energy_end - e0) / e0.abs().max(f64::MIN_POSITIVE)).abs();
     sim.max_energy_error = sim.max_energy_error.max(rel_end);
     let collision = Collision {

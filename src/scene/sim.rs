@@ -172,8 +172,8 @@ impl Sim {
         Err(self.blow(Fault::NonFinite { what, point }))
     }
 
-    /// Updates the energy error and stops if it is above the bound.
-    pub fn check_energy(&mut self) -> Result<(), BlowUp> {
+    /// Updates the energy error and stops if it is above the bound; returns the energy.
+    pub fn check_energy(&mut self) -> Result<f64, BlowUp> {
         let e0 = self.ensure_energy0()?;
         let e = self.energy()?;
         let rel = ((e - e0) / e0.abs().max(f64::MIN_POSITIVE)).abs();
@@ -184,7 +184,7 @@ impl Sim {
         if rel > self.checks.energy_bound {
             return Err(self.blow(Fault::EnergyDrift { rel, bound: self.checks.energy_bound }));
         }
-        Ok(())
+        Ok(e)
     }
 
     /// Stops if any triangle of any body has turned over.
