@@ -313,7 +313,11 @@ pub fn band_observables(b: &BandStretch) -> Result<Observables, SimError> {
 /// The scalars of an impact: `e`, `beta`, `mu` (where defined); `t_contact`, `t_start`,
 /// `t_end` (R/c) and `peak_force` (m c²/R) from the force series; `t_separation`;
 /// `energy_error` (largest relative error); `internal_energy_after` (m c²); `steps`;
-/// `points`; `v_n_before`, `v_n_after` (c).
+/// `points`; `v_n_before`, `v_n_after` (c); the centre-of-mass velocities `vx_before`,
+/// `vy_before`, `vx_after`, `vy_after` (c), `omega_before`, `omega_after` (rad per R/c),
+/// the wall's impulse `impulse_x`, `impulse_y` (m c); at the recorded sample of largest
+/// normal force `t_peak` (R/c), `com_x_peak`, `com_y_peak` (R); and the lowest recorded
+/// centre height `com_y_min` (R). Recorded samples are every `RunOptions::record_every` steps.
 pub fn impact_observables(rec: &ImpactRecord, points: usize) -> Observables {
     let mut o = Observables::new();
     let mut put = |k: &str, v: Option<f64>| {
@@ -337,6 +341,29 @@ pub fn impact_observables(rec: &ImpactRecord, points: usize) -> Observables {
     put("points", Some(points as f64));
     put("v_n_before", rec.collision.v_n_before());
     put("v_n_after", rec.collision.v_n_after());
+    let c = &rec.collision;
+    for (k, v) in [
+        ("vx_before", c.v_before[0]),
+        ("vy_before", c.v_before[1]),
+        ("vx_after", c.v_after[0]),
+        ("vy_after", c.v_after[1]),
+        ("omega_before", c.omega_before),
+        ("omega_after", c.omega_after),
+        ("impulse_x", rec.impulse[0]),
+        ("impulse_y", rec.impulse[1]),
+    ] {
+        put(k, Some(v));
+    }
+    // The recorded sample of largest normal force: where and when the contact is hardest.
+    let tr = &rec.trace;
+    if let Some(i) = (0..tr.force.len().min(tr.com.len()).min(tr.t.len()))
+        .max_by(|&a, &b| tr.force[a][1].abs().total_cmp(&tr.force[b][1].abs()))
+    {
+        put("t_peak", Some(tr.t[i]));
+        put("com_x_peak", Some(tr.com[i][0]));
+        put("com_y_peak", Some(tr.com[i][1]));
+    }
+    put("com_y_min", tr.com.iter().map(|c| c[1]).min_by(f64::total_cmp));
     o
 }
 
