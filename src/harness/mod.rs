@@ -303,14 +303,21 @@ pub fn run_namespace(case: &dyn Reproduction) -> String {
 }
 
 /// Normalises an id: `fig4.6`, `fig4_6`, `Fig4_06` all give `fig4_06`; `None` if it does
-/// not look like `fig<chapter>.<number>`.
+/// not look like `fig<chapter>.<number>`. Cases that are not figures of the dissertation
+/// (the work–precision and stability studies of issue 9) have ids of the form
+/// `<prefix>_<name>` in lower-case letters, digits and underscores, starting with a letter
+/// (`wp_model_a`, `stability_dt`); they are returned lower-cased.
 pub fn normalize_id(id: &str) -> Option<String> {
     let s = id.trim().to_ascii_lowercase();
-    let rest = s.strip_prefix("fig")?;
-    let (ch, num) = rest.split_once(['.', '_'])?;
-    let ch: u32 = ch.parse().ok()?;
-    let num: u32 = num.parse().ok()?;
-    Some(format!("fig{ch}_{num:02}"))
+    if let Some(rest) = s.strip_prefix("fig") {
+        let (ch, num) = rest.split_once(['.', '_'])?;
+        let ch: u32 = ch.parse().ok()?;
+        let num: u32 = num.parse().ok()?;
+        return Some(format!("fig{ch}_{num:02}"));
+    }
+    let (prefix, name) = s.split_once('_')?;
+    let word = |w: &str| !w.is_empty() && w.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+    (prefix.starts_with(|c: char| c.is_ascii_lowercase()) && word(prefix) && word(name)).then_some(s)
 }
 
 /// Everything one execution of a case produced.
@@ -460,5 +467,11 @@ mod tests {
         assert_eq!(normalize_id("fig2_12").as_deref(), Some("fig2_12"));
         assert_eq!(normalize_id("table1"), None);
         assert_eq!(normalize_id("fig2"), None);
+        assert_eq!(normalize_id("fig2_x"), None);
+        assert_eq!(normalize_id("WP_Model_A").as_deref(), Some("wp_model_a"));
+        assert_eq!(normalize_id("wp_"), None);
+        assert_eq!(normalize_id("_wp"), None);
+        assert_eq!(normalize_id("wp-model"), None);
+        assert_eq!(normalize_id("1wp_a"), None);
     }
 }

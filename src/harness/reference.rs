@@ -176,7 +176,10 @@ impl ReferenceData {
             return Err(err("id", format!("`{}` is not the file's stem `{stem}`", data.id)));
         }
         if super::normalize_id(&data.id).as_deref() != Some(data.id.as_str()) {
-            return Err(err("id", format!("`{}` is not of the form fig<chapter>_<NN>", data.id)));
+            return Err(err(
+                "id",
+                format!("`{}` is not of the form fig<chapter>_<NN> or <prefix>_<name> (lower case)", data.id),
+            ));
         }
         if data.entries.is_empty() {
             return Err(err("entries", "no entries".into()));
