@@ -15,10 +15,11 @@ pub mod fig2_08;
 pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
+pub mod stability_dt;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
-/// Every case, in figure order.
+/// Every case: the figures in figure order, then the studies of speed and accuracy.
 pub fn all() -> Vec<&'static dyn Reproduction> {
     vec![
         &fig2_02::Case,
@@ -31,6 +32,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig2_09::Case,
         &fig2_10::Case,
         &fig4_03::Case,
+        &stability_dt::Case,
     ]
 }
 

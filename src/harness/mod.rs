@@ -292,6 +292,12 @@ pub trait Reproduction: Sync {
     fn pool(&self) -> Option<&'static str> {
         None
     }
+    /// Whether failed runs are part of the answer (a stability study steps beyond each
+    /// method's limit on purpose): the reduction then judges them, and they are not listed
+    /// as failures of the case. Default `false`: a failed run is a problem.
+    fn expects_failures(&self) -> bool {
+        false
+    }
 }
 
 /// The cache namespace of a case's runs: `pool/<pool>` for a pooled case, else its id.
@@ -442,10 +448,11 @@ pub fn execute(
         entries,
         fits: outcome.fits.clone(),
         series: outcome.series.clone(),
-        failures: results
-            .iter()
-            .filter_map(|r| r.result.as_ref().err().map(|e| (r.spec.label.clone(), e.clone())))
-            .collect(),
+        failures: if case.expects_failures() {
+            Vec::new()
+        } else {
+            results.iter().filter_map(|r| r.result.as_ref().err().map(|e| (r.spec.label.clone(), e.clone()))).collect()
+        },
         wall_s: results.iter().map(|r| r.wall_s).sum(),
         elapsed_s: start.elapsed().as_secs_f64(),
         cached_runs: results.iter().filter(|r| r.cached).count(),

@@ -12,6 +12,7 @@
 //! | [`square_lattice`] | E and ν of the NN + NNN square lattice and the inverse | Eq 4.1/C.14, 4.2/C.17 |
 //! | [`louge_tilt`] | surface tilt θ, tan α, Ψ₁^α, Ψ₂^α, μ_α, e(Ψ₁); friction law μ(Ψ₁) | Eq 5.3–5.8, 5.10 |
 //! | [`hertz_friction`] | rigid disk sliding on a half-space with friction | Eq D.2–D.14 |
+//! | [`stability`] | linear stability bound ω Δt of each integrator on the harmonic oscillator | — |
 //! | [`roots`] | Brent (argmin) and a grid scan reporting all sign changes | — |
 //!
 //! [`catalog`] and [`evaluate`] expose every curve by name for the CLI
@@ -33,6 +34,7 @@ pub mod plastic;
 pub mod quasistatic;
 pub mod roots;
 pub mod square_lattice;
+pub mod stability;
 pub mod walton;
 
 mod discrepancies;
