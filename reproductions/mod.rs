@@ -16,6 +16,7 @@ pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
 pub mod stability_dt;
+pub mod wp_model_a;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
@@ -33,6 +34,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig2_10::Case,
         &fig4_03::Case,
         &stability_dt::Case,
+        &wp_model_a::Case,
     ]
 }
 

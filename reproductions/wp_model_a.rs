@@ -1,0 +1,232 @@
+//! # Work–precision — model A on the potential wall (issue 9)
+//!
+//! **Claim.** Not a figure of the dissertation. Ch. 2.1.3 says that model A run with RK4 at
+//! Δt = 1.6·10⁻³ √(m/κ) and with the 4th-order symplectic scheme at 5·10⁻³ √(m/κ) shows "no
+//! differences in results"; here the error of e and the energy error of each integrator are
+//! charted against the work, so that a user can pick the cheapest method for the accuracy
+//! they need, and the measured convergence orders are checked against the methods' orders
+//! (2 for velocity Verlet, 4 for RK4, Forest–Ruth and PEFRL).
+//!
+//! **Simulated.** `scene::presets::model_a`: the triangular disk of R = 10 d0 (367 points),
+//! θ = π/72, on the potential wall (Eq 2.1) with a0 d0 = 25 (a0 R = 250: the dissertation's
+//! a0 = 25/d0), at v = 0.1c and 0.01c, from the edge of the wall's range until separation.
+//! Each method runs on a grid of Δt from 10⁻² to 1 √(m/κ) (six per decade), up to and
+//! beyond its stability limit at this a0 (see `stability_dt`): runs that blow up are
+//! expected there and listed in the notes. The reference is PEFRL at Δt = 2·10⁻³ √(m/κ);
+//! its own error is estimated from PEFRL's smallest grid step as err(Δt₀)·(2·10⁻³/Δt₀)⁴ and reported.
+//!
+//! **Work** is counted, not timed: force evaluations per unit of simulated time,
+//! `force_evaluations() / Δt` (velocity Verlet 1, Forest–Ruth 3, RK4 and PEFRL 4 per step).
+//! Every force evaluation costs the same (the springs and the wall of all 367 points), so
+//! this is proportional to the wall time, without the noise of a shared machine; the
+//! measured wall time per run is in the cached runs and in `restitution bench`.
+//!
+//! **Orders.** The slope of ln |e − e_ref| against ln Δt, fitted over the four smallest
+//! steps whose error lies above the floor and below 10⁻⁴, must be the method's order. The
+//! floor is where every method stops improving (round-off accumulated over up to 10⁵
+//! steps, and the reference's own error): ten times the median error of PEFRL's three
+//! smallest steps, the most accurate runs of the grid.
+//!
+//! **Fidelities.** quick = full (the runs take ≈ 25 s of CPU together).
+//!
+//! **Reference data:** `reference-data/wp_model_a.json`.
+
+use crate::fit::linear;
+use crate::harness::{HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::integrate::Method;
+use crate::scene::presets;
+use std::collections::BTreeMap;
+
+/// Disk radius in lattice constants: Δt in √(m/κ) = Δt in R/c × R/d0.
+const R_OVER_D0: f64 = 10.0;
+/// Orientation (Fig 2.2's first).
+const THETA: f64 = std::f64::consts::PI / 72.0;
+/// a0 R for a0 d0 = 25.
+const A0: f64 = 250.0;
+/// Impact speeds, c.
+const SPEEDS: [f64; 2] = [0.1, 0.01];
+/// Reference step, √(m/κ) (PEFRL).
+const DT_REF: f64 = 2e-3;
+/// Largest |Δe| counted as asymptotic in the order fits.
+const ORDER_MAX_ERROR: f64 = 1e-4;
+/// The dissertation's steps, √(m/κ) (Ch. 2.1.3).
+const DISSERTATION: [(Method, f64); 2] = [(Method::Rk4, 1.6e-3), (Method::ForestRuth, 5e-3)];
+
+/// The Δt grid at speed `v`, √(m/κ): 10^(k/6) for k = −12 … 0 (10⁻² … 1), and down to
+/// k = −15 (3.2·10⁻³) at 0.1c, where RK4 reaches its asymptotic order only below 10⁻².
+fn grid(v: f64) -> Vec<f64> {
+    let k0 = if v >= 0.1 { -15 } else { -12 };
+    (k0..=0).map(|k| 10f64.powf(f64::from(k) / 6.0)).collect()
+}
+/// Points per order fit: the smallest steps above the error floor.
+const ORDER_POINTS: usize = 4;
+/// Accuracies for the conclusion: the cheapest work that reaches each |Δe|.
+const TARGETS: [f64; 2] = [1e-4, 1e-8];
+
+fn method_index(m: Method) -> f64 {
+    Method::ALL.iter().position(|x| *x == m).unwrap_or(0) as f64
+}
+
+/// The case.
+pub struct Case;
+
+fn spec(label: String, m: Method, v: f64, dt: f64, reference: bool) -> RunSpec {
+    let scene = presets::model_a(v, THETA, A0, R_OVER_D0, m, dt / R_OVER_D0);
+    let coords = BTreeMap::from([
+        ("method".to_string(), method_index(m)),
+        ("v".to_string(), v),
+        ("dt".to_string(), dt),
+        ("reference".to_string(), if reference { 1.0 } else { 0.0 }),
+    ]);
+    RunSpec { label, coords, job: Job::impact(scene) }
+}
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "wp_model_a"
+    }
+
+    fn title(&self) -> &'static str {
+        "Work against precision: the error of e for each integrator, model A"
+    }
+
+    fn claim(&self) -> &'static str {
+        "Each integrator's error of e falls as Δt to its order (2 for velocity Verlet, 4 for the others); the \
+         dissertation's RK4 and Forest–Ruth steps give the same e."
+    }
+
+    fn expects_failures(&self) -> bool {
+        true
+    }
+
+    fn runs(&self, _cfg: &RunConfig) -> Vec<RunSpec> {
+        let mut out = Vec::new();
+        for &v in &SPEEDS {
+            out.push(spec(format!("ref_v{v}"), Method::Pefrl, v, DT_REF, true));
+            for (m, dt) in DISSERTATION {
+                out.push(spec(format!("dissertation_{}_v{v}", m.name()), m, v, dt, false));
+            }
+            for m in Method::ALL {
+                for dt in grid(v) {
+                    out.push(spec(format!("{}_v{v}_dt{dt:.5}", m.name()), m, v, dt, false));
+                }
+            }
+        }
+        out
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "work: force evaluations per R/c".into(),
+                y_label: "|e − e_ref|".into(),
+                log_x: true,
+                log_y: true,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let find = |label: &str| runs.iter().find(|r| r.spec.label == label);
+        let mut worst_dissertation: f64 = 0.0;
+        for &v in &SPEEDS {
+            let reference = find(&format!("ref_v{v}"))
+                .and_then(|r| r.get("e"))
+                .ok_or_else(|| fail(format!("the reference run at v = {v}c failed")))?;
+            out.values.insert(format!("e_ref_v{v}"), reference);
+            for (m, dt) in DISSERTATION {
+                if let Some(e) = find(&format!("dissertation_{}_v{v}", m.name())).and_then(|r| r.get("e")) {
+                    let d = (e - reference).abs();
+                    out.values.insert(format!("dissertation_error_{}_v{v}", m.name()), d);
+                    worst_dissertation = worst_dissertation.max(d);
+                }
+                let _ = dt;
+            }
+            // The error floor: ten times the median |Δe| of PEFRL's three smallest steps.
+            let mut smallest: Vec<f64> = grid(v)
+                .iter()
+                .take(3)
+                .filter_map(|dt| find(&format!("pefrl_v{v}_dt{dt:.5}")).and_then(|r| r.get("e")))
+                .map(|e| (e - reference).abs())
+                .collect();
+            smallest.sort_by(f64::total_cmp);
+            let floor = 10.0 * smallest.get(smallest.len() / 2).copied().unwrap_or(0.0);
+            out.values.insert(format!("error_floor_v{v}"), floor);
+            for m in Method::ALL {
+                let mut pts: Vec<(f64, f64, f64, f64)> = Vec::new(); // (dt, work, |Δe|, energy error)
+                for dt in grid(v) {
+                    let Some(r) = find(&format!("{}_v{v}_dt{dt:.5}", m.name())) else { continue };
+                    match (r.get("e"), r.get("energy_error")) {
+                        (Some(e), Some(de)) => {
+                            let work = f64::from(m.force_evaluations()) / (dt / R_OVER_D0);
+                            pts.push((dt, work, (e - reference).abs(), de));
+                        }
+                        _ => out.notes.push(format!(
+                            "{m} at v = {v}c, Δt = {dt:.4} √(m/κ) failed: {}",
+                            r.result.as_ref().err().cloned().unwrap_or_default()
+                        )),
+                    }
+                }
+                let name = m.name();
+                out.series.push(Series::from_samples(
+                    format!("error_e {name} v={v}"),
+                    "|e − e_ref|",
+                    &pts.iter().map(|p| (p.1, p.2.max(1e-16))).collect::<Vec<_>>(),
+                ));
+                out.series.push(Series::from_samples(
+                    format!("energy_error {name} v={v}"),
+                    "max |ΔE/E|",
+                    &pts.iter().map(|p| (p.1, p.3.max(1e-16))).collect::<Vec<_>>(),
+                ));
+                // Order: slope of ln |Δe| against ln Δt over the smallest steps above the floor.
+                let fit_pts: Vec<&(f64, f64, f64, f64)> =
+                    pts.iter().filter(|p| p.2 > floor && p.2 < ORDER_MAX_ERROR).take(ORDER_POINTS).collect();
+                if fit_pts.len() >= 3 {
+                    let x: Vec<f64> = fit_pts.iter().map(|p| p.0.ln()).collect();
+                    let y: Vec<f64> = fit_pts.iter().map(|p| p.2.ln()).collect();
+                    match linear(&x, &y, None) {
+                        Ok(f) => {
+                            let slope = f.value("slope").unwrap_or(f64::NAN);
+                            out.values.insert(format!("order_{name}_v{v}"), slope);
+                        }
+                        Err(e) => out.notes.push(format!("order fit of {m} at v = {v}c: {e}")),
+                    }
+                } else {
+                    out.notes.push(format!(
+                        "{m} at v = {v}c: {} points with {floor:.1e} < |Δe| < {ORDER_MAX_ERROR:e}, too few for an order fit",
+                        fit_pts.len(),
+                    ));
+                }
+                // The cheapest work that reaches each target |Δe| (for the conclusion).
+                for t in TARGETS {
+                    if let Some(p) = pts.iter().filter(|p| p.2 <= t).min_by(|a, b| a.1.total_cmp(&b.1)) {
+                        out.values.insert(format!("work_to_{t:e}_{name}_v{v}"), p.1);
+                    }
+                }
+            }
+            // The reference's own error, from PEFRL's smallest grid step and the 4th order.
+            let dt0 = grid(v)[0];
+            if let Some(e) = find(&format!("pefrl_v{v}_dt{dt0:.5}")).and_then(|r| r.get("e")) {
+                out.values.insert(format!("reference_error_v{v}"), (e - reference).abs() * (DT_REF / dt0).powi(4));
+            }
+        }
+        out.values.insert("dissertation_steps_max_error".into(), worst_dissertation);
+        // Conclusion: the cheapest method for each target |Δe|, per speed.
+        for &v in &SPEEDS {
+            for t in TARGETS {
+                let mut ranked: Vec<(Method, f64)> = Method::ALL
+                    .iter()
+                    .filter_map(|m| out.values.get(&format!("work_to_{t:e}_{}_v{v}", m.name())).map(|w| (*m, *w)))
+                    .collect();
+                ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
+                if !ranked.is_empty() {
+                    out.notes.push(format!(
+                        "v = {v}c, |Δe| ≤ {t:e}: force evaluations per R/c on this grid: {}",
+                        ranked.iter().map(|(m, w)| format!("{m} {w:.0}")).collect::<Vec<_>>().join(", ")
+                    ));
+                }
+            }
+        }
+        Ok(out)
+    }
+}
