@@ -123,6 +123,11 @@ impl Reproduction for Case {
                 y_label: "|e − e_ref|".into(),
                 log_x: true,
                 log_y: true,
+                // The energy errors stay in the tables (another quantity on the same axes).
+                series: Method::ALL
+                    .iter()
+                    .flat_map(|m| SPEEDS.iter().map(move |v| format!("error_e {} v={v}", m.name())))
+                    .collect(),
                 ..Default::default()
             },
             ..Default::default()
