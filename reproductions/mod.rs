@@ -16,6 +16,7 @@ pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
 pub mod stability_dt;
+mod wp_common;
 pub mod wp_model_a;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};

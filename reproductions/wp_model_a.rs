@@ -15,24 +15,14 @@
 //! expected there and listed in the notes. The reference is PEFRL at Δt = 2·10⁻³ √(m/κ);
 //! its own error is estimated from PEFRL's smallest grid step as err(Δt₀)·(2·10⁻³/Δt₀)⁴ and reported.
 //!
-//! **Work** is counted, not timed: force evaluations per unit of simulated time,
-//! `force_evaluations() / Δt` (velocity Verlet 1, Forest–Ruth 3, RK4 and PEFRL 4 per step).
-//! Every force evaluation costs the same (the springs and the wall of all 367 points), so
-//! this is proportional to the wall time, without the noise of a shared machine; the
-//! measured wall time per run is in the cached runs and in `restitution bench`.
-//!
-//! **Orders.** The slope of ln |e − e_ref| against ln Δt, fitted over the four smallest
-//! steps whose error lies above the floor and below 10⁻⁴, must be the method's order. The
-//! floor is where every method stops improving (round-off accumulated over up to 10⁵
-//! steps, and the reference's own error): ten times the median error of PEFRL's three
-//! smallest steps, the most accurate runs of the grid.
+//! Work, orders and the error floor: `reproductions/wp_common.rs`.
 //!
 //! **Fidelities.** quick = full (the runs take ≈ 25 s of CPU together).
 //!
 //! **Reference data:** `reference-data/wp_model_a.json`.
 
-use crate::fit::linear;
-use crate::harness::{HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use super::wp_common::{error_series_name, reduce_sweep, Sweep};
+use crate::harness::{HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::integrate::Method;
 use crate::scene::presets;
 use std::collections::BTreeMap;
@@ -47,8 +37,6 @@ const A0: f64 = 250.0;
 const SPEEDS: [f64; 2] = [0.1, 0.01];
 /// Reference step, √(m/κ) (PEFRL).
 const DT_REF: f64 = 2e-3;
-/// Largest |Δe| counted as asymptotic in the order fits.
-const ORDER_MAX_ERROR: f64 = 1e-4;
 /// The dissertation's steps, √(m/κ) (Ch. 2.1.3).
 const DISSERTATION: [(Method, f64); 2] = [(Method::Rk4, 1.6e-3), (Method::ForestRuth, 5e-3)];
 
@@ -58,10 +46,6 @@ fn grid(v: f64) -> Vec<f64> {
     let k0 = if v >= 0.1 { -15 } else { -12 };
     (k0..=0).map(|k| 10f64.powf(f64::from(k) / 6.0)).collect()
 }
-/// Points per order fit: the smallest steps above the error floor.
-const ORDER_POINTS: usize = 4;
-/// Accuracies for the conclusion: the cheapest work that reaches each |Δe|.
-const TARGETS: [f64; 2] = [1e-4, 1e-8];
 
 fn method_index(m: Method) -> f64 {
     Method::ALL.iter().position(|x| *x == m).unwrap_or(0) as f64
@@ -126,7 +110,7 @@ impl Reproduction for Case {
                 // The energy errors stay in the tables (another quantity on the same axes).
                 series: Method::ALL
                     .iter()
-                    .flat_map(|m| SPEEDS.iter().map(move |v| format!("error_e {} v={v}", m.name())))
+                    .flat_map(|m| SPEEDS.iter().map(move |v| error_series_name(*m, &format!("v={v}"))))
                     .collect(),
                 ..Default::default()
             },
@@ -139,76 +123,28 @@ impl Reproduction for Case {
                 .and_then(|r| r.get("e"))
                 .ok_or_else(|| fail(format!("the reference run at v = {v}c failed")))?;
             out.values.insert(format!("e_ref_v{v}"), reference);
-            for (m, dt) in DISSERTATION {
+            for (m, _) in DISSERTATION {
                 if let Some(e) = find(&format!("dissertation_{}_v{v}", m.name())).and_then(|r| r.get("e")) {
                     let d = (e - reference).abs();
                     out.values.insert(format!("dissertation_error_{}_v{v}", m.name()), d);
                     worst_dissertation = worst_dissertation.max(d);
                 }
-                let _ = dt;
             }
-            // The error floor: ten times the median |Δe| of PEFRL's three smallest steps.
-            let mut smallest: Vec<f64> = grid(v)
-                .iter()
-                .take(3)
-                .filter_map(|dt| find(&format!("pefrl_v{v}_dt{dt:.5}")).and_then(|r| r.get("e")))
-                .map(|e| (e - reference).abs())
-                .collect();
-            smallest.sort_by(f64::total_cmp);
-            let floor = 10.0 * smallest.get(smallest.len() / 2).copied().unwrap_or(0.0);
-            out.values.insert(format!("error_floor_v{v}"), floor);
-            for m in Method::ALL {
-                let mut pts: Vec<(f64, f64, f64, f64)> = Vec::new(); // (dt, work, |Δe|, energy error)
-                for dt in grid(v) {
-                    let Some(r) = find(&format!("{}_v{v}_dt{dt:.5}", m.name())) else { continue };
-                    match (r.get("e"), r.get("energy_error")) {
-                        (Some(e), Some(de)) => {
-                            let work = f64::from(m.force_evaluations()) / (dt / R_OVER_D0);
-                            pts.push((dt, work, (e - reference).abs(), de));
-                        }
-                        _ => out.notes.push(format!(
-                            "{m} at v = {v}c, Δt = {dt:.4} √(m/κ) failed: {}",
-                            r.result.as_ref().err().cloned().unwrap_or_default()
-                        )),
-                    }
-                }
-                let name = m.name();
-                out.series.push(Series::from_samples(
-                    format!("error_e {name} v={v}"),
-                    "|e − e_ref|",
-                    &pts.iter().map(|p| (p.1, p.2.max(1e-16))).collect::<Vec<_>>(),
-                ));
-                out.series.push(Series::from_samples(
-                    format!("energy_error {name} v={v}"),
-                    "max |ΔE/E|",
-                    &pts.iter().map(|p| (p.1, p.3.max(1e-16))).collect::<Vec<_>>(),
-                ));
-                // Order: slope of ln |Δe| against ln Δt over the smallest steps above the floor.
-                let fit_pts: Vec<&(f64, f64, f64, f64)> =
-                    pts.iter().filter(|p| p.2 > floor && p.2 < ORDER_MAX_ERROR).take(ORDER_POINTS).collect();
-                if fit_pts.len() >= 3 {
-                    let x: Vec<f64> = fit_pts.iter().map(|p| p.0.ln()).collect();
-                    let y: Vec<f64> = fit_pts.iter().map(|p| p.2.ln()).collect();
-                    match linear(&x, &y, None) {
-                        Ok(f) => {
-                            let slope = f.value("slope").unwrap_or(f64::NAN);
-                            out.values.insert(format!("order_{name}_v{v}"), slope);
-                        }
-                        Err(e) => out.notes.push(format!("order fit of {m} at v = {v}c: {e}")),
-                    }
-                } else {
-                    out.notes.push(format!(
-                        "{m} at v = {v}c: {} points with {floor:.1e} < |Δe| < {ORDER_MAX_ERROR:e}, too few for an order fit",
-                        fit_pts.len(),
-                    ));
-                }
-                // The cheapest work that reaches each target |Δe| (for the conclusion).
-                for t in TARGETS {
-                    if let Some(p) = pts.iter().filter(|p| p.2 <= t).min_by(|a, b| a.1.total_cmp(&b.1)) {
-                        out.values.insert(format!("work_to_{t:e}_{name}_v{v}"), p.1);
-                    }
-                }
-            }
+            let sweep = Sweep {
+                series_tag: format!("v={v}"),
+                value_tag: format!("v{v}"),
+                what: format!("v = {v}c (Δt in √(m/κ))"),
+                reference,
+                runs: Method::ALL
+                    .iter()
+                    .flat_map(|&m| {
+                        grid(v).into_iter().filter_map(move |dt| {
+                            find(&format!("{}_v{v}_dt{dt:.5}", m.name())).map(|r| (m, dt, dt / R_OVER_D0, r))
+                        })
+                    })
+                    .collect(),
+            };
+            reduce_sweep(&sweep, &mut out);
             // The reference's own error, from PEFRL's smallest grid step and the 4th order.
             let dt0 = grid(v)[0];
             if let Some(e) = find(&format!("pefrl_v{v}_dt{dt0:.5}")).and_then(|r| r.get("e")) {
@@ -216,22 +152,6 @@ impl Reproduction for Case {
             }
         }
         out.values.insert("dissertation_steps_max_error".into(), worst_dissertation);
-        // Conclusion: the cheapest method for each target |Δe|, per speed.
-        for &v in &SPEEDS {
-            for t in TARGETS {
-                let mut ranked: Vec<(Method, f64)> = Method::ALL
-                    .iter()
-                    .filter_map(|m| out.values.get(&format!("work_to_{t:e}_{}_v{v}", m.name())).map(|w| (*m, *w)))
-                    .collect();
-                ranked.sort_by(|a, b| a.1.total_cmp(&b.1));
-                if !ranked.is_empty() {
-                    out.notes.push(format!(
-                        "v = {v}c, |Δe| ≤ {t:e}: force evaluations per R/c on this grid: {}",
-                        ranked.iter().map(|(m, w)| format!("{m} {w:.0}")).collect::<Vec<_>>().join(", ")
-                    ));
-                }
-            }
-        }
         Ok(out)
     }
 }
