@@ -18,6 +18,7 @@ pub mod fig4_03;
 pub mod stability_dt;
 mod wp_common;
 pub mod wp_model_a;
+pub mod wp_model_b;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
@@ -36,6 +37,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig4_03::Case,
         &stability_dt::Case,
         &wp_model_a::Case,
+        &wp_model_b::Case,
     ]
 }
 

@@ -9,8 +9,10 @@
 //! **Orders.** The slope of ln |e − e_ref| against ln Δt, fitted over the four smallest
 //! steps whose error lies above the floor and below 10⁻⁴, must be the method's order. The
 //! floor is where every method stops improving (round-off accumulated over up to 10⁵ steps,
-//! and the reference's own error): ten times the median error of PEFRL's three smallest
-//! steps, the most accurate runs of the grid.
+//! and the reference's own error); it is estimated from above as ten times the median error
+//! of PEFRL's three smallest steps, the most accurate runs of the grid (when PEFRL has not
+//! reached round-off there, the estimate is higher than the floor and the fit simply uses
+//! larger errors).
 
 use crate::fit::linear;
 use crate::harness::{Outcome, RunResult, Series};
@@ -33,6 +35,8 @@ pub struct Sweep<'a> {
     pub what: String,
     /// e of the reference run.
     pub reference: f64,
+    /// The methods swept.
+    pub methods: Vec<Method>,
     /// (method, Δt in the case's step unit, Δt in R/c, the run), in increasing Δt per method.
     pub runs: Vec<(Method, f64, f64, &'a RunResult)>,
 }
@@ -58,7 +62,7 @@ pub fn reduce_sweep(s: &Sweep, out: &mut Outcome) {
     smallest.sort_by(f64::total_cmp);
     let floor = 10.0 * smallest.get(smallest.len() / 2).copied().unwrap_or(0.0);
     out.values.insert(format!("error_floor_{vt}"), floor);
-    for m in Method::ALL {
+    for &m in &s.methods {
         let mut pts: Vec<(f64, f64, f64, f64)> = Vec::new(); // (Δt, work, |Δe|, energy error)
         for &(_, dt, dt_rc, r) in s.runs.iter().filter(|r| r.0 == m) {
             match (r.get("e"), r.get("energy_error")) {
@@ -108,7 +112,8 @@ pub fn reduce_sweep(s: &Sweep, out: &mut Outcome) {
         }
     }
     for t in TARGETS {
-        let mut ranked: Vec<(Method, f64)> = Method::ALL
+        let mut ranked: Vec<(Method, f64)> = s
+            .methods
             .iter()
             .filter_map(|m| out.values.get(&format!("work_to_{t:e}_{}_{vt}", m.name())).map(|w| (*m, *w)))
             .collect();

@@ -135,6 +135,7 @@ impl Reproduction for Case {
                 value_tag: format!("v{v}"),
                 what: format!("v = {v}c (Δt in √(m/κ))"),
                 reference,
+                methods: Method::ALL.to_vec(),
                 runs: Method::ALL
                     .iter()
                     .flat_map(|&m| {

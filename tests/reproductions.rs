@@ -35,7 +35,8 @@ cases!(
     fig2_10,
     fig4_03,
     stability_dt,
-    wp_model_a
+    wp_model_a,
+    wp_model_b
 );
 
 #[test]
