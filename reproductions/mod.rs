@@ -5,6 +5,7 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
+mod ch4_common;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
@@ -15,6 +16,9 @@ pub mod fig2_08;
 pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
+pub mod fig4_05;
+pub mod fig4_06;
+pub mod fig4_07;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
@@ -31,6 +35,9 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig2_09::Case,
         &fig2_10::Case,
         &fig4_03::Case,
+        &fig4_05::Case,
+        &fig4_06::Case,
+        &fig4_07::Case,
     ]
 }
 

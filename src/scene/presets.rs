@@ -123,3 +123,34 @@ pub fn oblique_ch4(gamma: f64, v_n: f64, n_disk: usize, n_wall: usize, roughness
         dashpot: Default::default(),
     }
 }
+
+/// Duration of the Ch. 4.1 contact at v_n = 0.1c, R/c: t_end − t_start measured 8.9–13.0 R/c
+/// over γ = 5.7°–80.5° and lattice seeds with the 1600 + 1600-point scene ([`oblique_ch4`],
+/// force above 10⁻³ of its peak). Only used to centre the contact on the wall.
+pub const OBLIQUE_CH4_CONTACT_TIME: f64 = 11.0;
+
+/// How much earlier than the free fall of the disk's centre to y = 1 R the Ch. 4.1 contact
+/// starts, R/c: the rough surfaces' outermost points come within l_th of each other ≈ 0.1 R
+/// before (measured t_start = t_fall − 0.8 … 1.4 R/c at δ = 0.03 R).
+pub const OBLIQUE_CH4_CONTACT_LEAD: f64 = 1.0;
+
+/// [`oblique_ch4`] with the disk started at x₀ = −v_t (t_fall − t_lead + t_c/2), so that the
+/// middle of the contact (t_fall = the free fall of the centre to y = 1 R, t_lead =
+/// [`OBLIQUE_CH4_CONTACT_LEAD`], t_c = [`OBLIQUE_CH4_CONTACT_TIME`]) is at x = 0, the middle
+/// of the 8R wall. At grazing incidence (v_t = 0.6c) the disk slides ≈ 6 R during contact:
+/// started at x = 0 it would leave the wall at its fixed right end.
+pub fn oblique_ch4_centred(
+    gamma: f64,
+    v_n: f64,
+    n_disk: usize,
+    n_wall: usize,
+    roughness: f64,
+    seed: u64,
+) -> SceneSpec {
+    let mut scene = oblique_ch4(gamma, v_n, n_disk, n_wall, roughness, seed);
+    let disk = &mut scene.bodies[0];
+    let v_t = disk.velocity[0];
+    let t_fall = (disk.position[1] - 1.0) / v_n;
+    disk.position[0] = -v_t * (t_fall - OBLIQUE_CH4_CONTACT_LEAD + 0.5 * OBLIQUE_CH4_CONTACT_TIME);
+    scene
+}

@@ -1,0 +1,178 @@
+//! The run plan of Chapter 4 (oblique impacts of a random-lattice disk on a random-lattice
+//! wall), shared by Figs 4.5–4.7 through the run pool [`POOL`]: Fig 4.5 plots e and Figs
+//! 4.6/4.7 plot β of the same impacts, so each impact is computed and cached once.
+//!
+//! **Scene.** `scene::presets::oblique_ch4_centred`: Ch. 4.1's 1600-point random disk
+//! (k_a = 1, k_b = 10⁻³) on the 1600-point random 8R × 2R wall (k_a = 10, k_b = 10⁻³, sides
+//! fixed), a0 = 300/R, δ = 0.03 R on both surfaces, Forest–Ruth at Δt = 10⁻³ R/c, started so
+//! that the middle of the contact lies at the middle of the wall. Normal speed v_n = 0.1c,
+//! tangential speed v_t = v_n tan γ (Ch. 4.3: "γ is ranged from 5.7° to 80.5° while the normal
+//! component of velocity is fixed as 0.1c": tan γ = 0.1 … 6, v_t = 0.01 … 0.6c, cot γ = 10 …
+//! 1/6). Sample s of base seed b has scene seed 1000 b + s: the disk's and wall's lattices and
+//! roughness differ by sample, and the same samples are used at every angle.
+
+use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
+use crate::scene::presets;
+use crate::scene::spec::{build_lattice, SceneSpec};
+use std::collections::BTreeMap;
+
+/// The run pool of Figs 4.5–4.7.
+pub const POOL: &str = "ch4";
+/// Normal speed, c (Ch. 4.3).
+pub const V_N: f64 = 0.1;
+/// Roughness δ, R (Ch. 1.3: "δ = 3 × 10⁻² R").
+pub const DELTA: f64 = 0.03;
+/// Points in the disk and in the wall (Ch. 4.1).
+pub const POINTS: usize = 1600;
+/// The cot γ range over which e is averaged for Eq 4.3 (Ch. 4.3: "e = 0.8 which is the
+/// approximate mean value of e in the range 2.5 ≤ cot γ ≤ 6").
+pub const E_RANGE: (f64, f64) = (2.5, 6.0);
+/// Label prefix of the main series (rough random disk, 1600 points).
+pub const MAIN: &str = "rough";
+
+/// tan γ of the angle grid. Quick: ten angles from 5.7° to 80.5°, five of them at cot γ ≥ 2.5
+/// (the e average and the large-cot region) and four at cot γ ≤ 1 (Walton's sliding branch).
+pub fn tans(fidelity: Fidelity) -> Vec<f64> {
+    match fidelity {
+        Fidelity::Quick => vec![0.1, 0.15, 0.2, 0.25, 0.3, 0.5, 1.0, 2.0, 4.0, 6.0],
+        Fidelity::Full => vec![0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0],
+    }
+}
+
+/// Samples per angle of the main series: quick 6, full 100 (Ch. 4.3: "100 samples").
+pub fn samples(cfg: &RunConfig) -> u64 {
+    match cfg.fidelity {
+        Fidelity::Quick => cfg.samples_or(6) as u64,
+        Fidelity::Full => cfg.samples_or(100) as u64,
+    }
+}
+
+/// Scene seed of sample `s`.
+pub fn seed(cfg: &RunConfig, s: u64) -> u64 {
+    cfg.seed.wrapping_mul(1000).wrapping_add(s)
+}
+
+/// The Ch. 4 scene at tan γ = `tan` with `points` points in disk and wall, roughness `delta`.
+pub fn scene(tan: f64, points: usize, delta: f64, seed: u64) -> SceneSpec {
+    presets::oblique_ch4_centred(tan.atan(), V_N, points, points, delta, seed)
+}
+
+/// A run of `scene` labelled `{prefix}_t{tan}_s{s}`, with coordinates tan, cot, sample and
+/// the start x0 (to locate the contact on the wall).
+pub fn run(prefix: &str, tan: f64, s: u64, scene: SceneSpec) -> RunSpec {
+    let x0 = scene.bodies[0].position[0];
+    let coords = BTreeMap::from([
+        ("tan".into(), tan),
+        ("cot".into(), 1.0 / tan),
+        ("sample".into(), s as f64),
+        ("x0".into(), x0),
+    ]);
+    RunSpec { label: format!("{prefix}_t{tan}_s{s}"), coords, job: Job::impact(scene) }
+}
+
+/// The shared plan: the rough 1600-point disk at every angle of [`tans`], [`samples`] each.
+pub fn main_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+    let mut runs = vec![];
+    for &t in &tans(cfg.fidelity) {
+        for s in 0..samples(cfg) {
+            runs.push(run(MAIN, t, s, scene(t, POINTS, DELTA, seed(cfg, s))));
+        }
+    }
+    runs
+}
+
+/// Whether a run belongs to the series `prefix` (`rough` matches `rough_t…`, not `rough2_…`).
+pub fn is(r: &RunResult, prefix: &str) -> bool {
+    r.spec.label.strip_prefix(prefix).is_some_and(|rest| rest.starts_with("_t"))
+}
+
+/// (cot γ, observable) of every successful run of series `prefix`.
+pub fn samples_of(runs: &[RunResult], prefix: &str, obs: &str) -> Vec<(f64, f64)> {
+    runs.iter().filter(|r| is(r, prefix)).filter_map(|r| r.get(obs).map(|v| (r.spec.coord("cot"), v))).collect()
+}
+
+/// The series of `obs` against cot γ for runs `prefix` (mean, sd, se over samples).
+pub fn series(runs: &[RunResult], prefix: &str, obs: &str, name: &str, quantity: &str) -> Series {
+    Series::from_samples(name, quantity, &samples_of(runs, prefix, obs))
+}
+
+/// Mean e over every run of `prefix` with cot γ in [`E_RANGE`] (pooled samples).
+pub fn e_plateau(runs: &[RunResult], prefix: &str) -> Option<Point> {
+    let (lo, hi) = E_RANGE;
+    let e: Vec<f64> =
+        samples_of(runs, prefix, "e").into_iter().filter(|(c, _)| *c >= lo && *c <= hi).map(|(_, e)| e).collect();
+    Point::reduce(0.5 * (lo + hi), &e)
+}
+
+/// The impacting disk's I/(M R²) (about its centre of mass, unit point masses, R = 1) for
+/// each distinct sample of series `prefix`, rebuilt from the run's scene exactly as
+/// `SceneSpec::build` draws it (lattice seed `sample_seed(scene seed, 0)`).
+pub fn disk_inertia(runs: &[RunResult], prefix: &str) -> Vec<f64> {
+    let mut seen = BTreeMap::new();
+    for r in runs.iter().filter(|r| is(r, prefix)) {
+        let Job::Impact { scene, .. } = &r.spec.job else { continue };
+        if seen.contains_key(&scene.seed) {
+            continue;
+        }
+        let mut rng = crate::initial::rng_for(crate::initial::sample_seed(scene.seed, 0));
+        let Ok(lat) = build_lattice(&scene.bodies[0].lattice, &mut rng) else { continue };
+        let n = lat.points.len() as f64;
+        let (cx, cy) = lat.points.iter().fold((0.0, 0.0), |(a, b), p| (a + p[0] / n, b + p[1] / n));
+        let i: f64 = lat.points.iter().map(|p| (p[0] - cx).powi(2) + (p[1] - cy).powi(2)).sum();
+        seen.insert(scene.seed, i / n);
+    }
+    seen.into_values().collect()
+}
+
+/// The disk centre's x at the first and last contact of a run: x_s = x0 + v_x t_start (free
+/// flight), x_e = x_s + ½(v_x + v_x')(t_end − t_start).
+pub fn contact_span(r: &RunResult) -> Option<(f64, f64)> {
+    let (vb, va) = (r.get("vx_before")?, r.get("vx_after")?);
+    let (ts, te) = (r.get("t_start")?, r.get("t_end")?);
+    let xs = r.spec.coord("x0") + vb * ts;
+    Some((xs, xs + 0.5 * (vb + va) * (te - ts)))
+}
+
+/// Largest |x| of the disk centre at first or last contact over all successful runs.
+pub fn contact_x_max(runs: &[RunResult]) -> f64 {
+    runs.iter().filter_map(contact_span).map(|(a, b)| a.abs().max(b.abs())).fold(0.0, f64::max)
+}
+
+/// Labels and reasons of the failed runs.
+pub fn failures(runs: &[RunResult]) -> Vec<String> {
+    runs.iter().filter_map(|r| r.result.as_ref().err().map(|e| format!("{}: {e}", r.spec.label))).collect()
+}
+
+/// Sum of the runs' own wall times, s, and their count, for series `prefix`.
+pub fn cost(runs: &[RunResult], prefix: &str) -> (f64, usize) {
+    let v: Vec<f64> = runs.iter().filter(|r| is(r, prefix)).map(|r| r.wall_s).collect();
+    (v.iter().sum(), v.len())
+}
+
+/// What Eq 4.3 is fitted with, and the fit.
+pub struct WaltonFit {
+    /// e used in Eq 4.3: the mean e on [`E_RANGE`].
+    pub e: f64,
+    /// 1 + MR²/I of the actual disks (mean I over the samples' lattices).
+    pub k: f64,
+    /// I/(MR²) of the actual disks, mean over samples.
+    pub inertia: f64,
+    /// The fit of `fit::theory_fits::walton` (or why it failed).
+    pub fit: Result<crate::fit::Fit, String>,
+}
+
+/// Eq 4.3 fitted to the per-angle mean β of the series `beta` (runs `prefix`), weighted by
+/// the standard errors of the means, with e = the mean e on [`E_RANGE`] and the disks'
+/// own inertia factor.
+pub fn walton_fit(runs: &[RunResult], prefix: &str, beta: &Series) -> Result<WaltonFit, String> {
+    let e = e_plateau(runs, prefix).ok_or("no run at 2.5 ≤ cot γ ≤ 6")?.mean;
+    let inertia = disk_inertia(runs, prefix);
+    let i = inertia.iter().sum::<f64>() / inertia.len().max(1) as f64;
+    let k = crate::theory::walton::inertia_factor(1.0, i, 1.0).map_err(|err| err.to_string())?;
+    let (cot, (b, se)): (Vec<f64>, (Vec<f64>, Vec<f64>)) =
+        beta.points.iter().map(|p| (p.x, (p.mean, p.se.unwrap_or(f64::NAN)))).unzip();
+    let sigma = se.iter().all(|s| s.is_finite() && *s > 0.0).then_some(se.as_slice());
+    let fit = crate::fit::theory_fits::walton(&cot, &b, sigma, &vec![e; cot.len()], Some(k), None)
+        .map_err(|err| err.to_string());
+    Ok(WaltonFit { e, k, inertia: i, fit })
+}

@@ -1,0 +1,104 @@
+//! # Fig. 4.5 — normal restitution e against cot γ, random-lattice disk (Ch. 4.3)
+//!
+//! **Claim.** At fixed normal speed 0.1c, e is ≈ 0.8 on 2.5 ≤ cot γ ≤ 6 ("the approximate
+//! mean value of e in the range 2.5 ≤ cot γ ≤ 6") and "for small cot γ, e decreases as cot γ
+//! decreases" (Ch. 4.3, explained in Ch. 4.4 by the larger initial kinetic energy at grazing
+//! incidence).
+//!
+//! **Simulated.** The shared Ch. 4 plan (`ch4_common`, pool `ch4`): the rough 1600-point
+//! random disk on the rough 1600-point random wall at v_n = 0.1c, tan γ = 0.1 … 6, with the
+//! contact centred on the wall. e = −v_n'/v_n of the disk's centre of mass (Eq 1.1).
+//!
+//! **Measured.** `e_plateau`: mean e over every sample at 2.5 ≤ cot γ ≤ 6. `e_drop_small_cot`:
+//! `e_plateau` minus the mean e at the two smallest cot γ (1/6 and 1/4: 80.5°, 76°), also
+//! as the one-point series `e drop small cot`. The
+//! series `e cot<=2.5` (the angles at cot γ ≤ 2.5) for the monotone decrease.
+//! `contact_x_max`: the largest |x| of the disk's centre at first or last contact (the wall
+//! ends at ±4 R, fixed); `energy_error`: the largest relative energy error of any run.
+//!
+//! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 1.1 s of CPU each: ≈ 65 s,
+//! shared with Figs 4.6 and 4.7); full: 14 angles × 100 samples (1400 impacts, ≈ 26 min of
+//! CPU).
+//!
+//! **Reference data:** `reference-data/fig4_05.json`.
+
+use super::ch4_common::{self as ch4, MAIN};
+use crate::harness::{HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+
+/// The case.
+pub struct Case;
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig4_05"
+    }
+
+    fn title(&self) -> &'static str {
+        "Normal restitution against cot γ, random-lattice disk"
+    }
+
+    fn claim(&self) -> &'static str {
+        "At v_n = 0.1c, e ≈ 0.8 on 2.5 ≤ cot γ ≤ 6 and e decreases as cot γ decreases at small cot γ."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some(ch4::POOL)
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        ch4::main_plan(cfg)
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "cot γ".into(),
+                y_label: "normal restitution e".into(),
+                series: vec!["e rough".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let e = ch4::series(runs, MAIN, "e", "e rough", "e");
+        let plateau = ch4::e_plateau(runs, MAIN).ok_or_else(|| fail("no run at 2.5 ≤ cot γ ≤ 6".into()))?;
+        out.values.insert("e_plateau".into(), plateau.mean);
+        out.values.insert("e_plateau_se".into(), plateau.se.unwrap_or(f64::NAN));
+        let small: Vec<f64> = e.points.iter().take(2).map(|p| p.mean).collect();
+        if small.len() == 2 {
+            let e_small = 0.5 * (small[0] + small[1]);
+            out.values.insert("e_small_cot".into(), e_small);
+            out.values.insert("e_drop_small_cot".into(), plateau.mean - e_small);
+            out.series.push(Series {
+                name: "e drop small cot".into(),
+                quantity: "e(2.5 ≤ cot γ ≤ 6) − e(two smallest cot γ)".into(),
+                points: crate::harness::Point::reduce(0.0, &[plateau.mean - e_small]).into_iter().collect(),
+            });
+        }
+        let low = Series {
+            name: "e cot<=2.5".into(),
+            quantity: "e".into(),
+            points: e.points.iter().filter(|p| p.x <= ch4::E_RANGE.0).copied().collect(),
+        };
+        out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
+        let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
+        out.values.insert("energy_error".into(), worst);
+        out.notes.push(format!(
+            "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se, {} impacts); e at cot γ = {:?}: {:?}",
+            plateau.mean,
+            plateau.se.unwrap_or(f64::NAN),
+            plateau.n,
+            e.points.iter().map(|p| (p.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+            e.points.iter().map(|p| (p.mean * 1e3).round() / 1e3).collect::<Vec<_>>()
+        ));
+        let failed = ch4::failures(runs);
+        if !failed.is_empty() {
+            out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
+        }
+        let (wall, n) = ch4::cost(runs, MAIN);
+        out.notes.push(format!("{n} impacts, {wall:.1} s of CPU ({:.2} s each).", wall / n.max(1) as f64));
+        out.series.push(e);
+        out.series.push(low);
+        Ok(out)
+    }
+}

@@ -1,0 +1,312 @@
+//! # Fig. 4.6 — tangential restitution β against cot γ, with Walton's model (Ch. 4.3, 4.4)
+//!
+//! **Claim.** The rough random-lattice disk follows Walton's Eq 4.3 with "β0 is 0.56 and μ0
+//! is 0.18"; "Stars are the results of random lattice disk without roughness on the surface,
+//! in which β is close to −1"; the triangular-lattice disk with a random outer layer
+//! (Fig 4.4a) has "β takes negative values in all range of the angle of incidence" and "the
+//! result strongly depends on the initial orientation of the disk". Ch. 4.4: "μ0 takes 0.14
+//! when δ is 2.15 × 10⁻² R while μ0 takes 0.18 when δ is 3.0 × 10⁻² R"; square-lattice disks
+//! give "β0 are 0.49 and 0.51 when ν = 0.1 and ν = 0.3"; "As the number of mass points
+//! becomes larger, there is a tendency for a graph to be flattened in the region of large
+//! cot γ".
+//!
+//! **Simulated.** The shared Ch. 4 plan (`ch4_common`, pool `ch4`: rough 1600-point disk and
+//! wall, v_n = 0.1c, tan γ = 0.1 … 6) and, as this case's own runs: the same scene without
+//! roughness on either surface (`smooth`); the Fig 4.4a disk (`LatticeSpec::MixedDisk`,
+//! triangular interior, random exterior layer of 3 mean spacings, 1600 points, δ = 0.03 R)
+//! at orientations θ = 0 and 30° (`tri0`, `tri30`: the triangular lattice repeats every 60°);
+//! δ = 2.15·10⁻² R on both surfaces (`d0215`); 400 points in disk and wall (`n400`).
+//! β = −v_t^(c)'/v_t^(c) of the contact point, v_t^(c) = v_x + ωR with ω = L/I (Eq A.3,
+//! `measure::restitution`).
+//!
+//! **Fits.** `fit::theory_fits::walton` (Eq 4.3, Nelder–Mead) of the per-angle mean β of the
+//! main series, weighted by their standard errors, with e = the mean e on 2.5 ≤ cot γ ≤ 6
+//! (as Ch. 4.3 uses e = 0.8) and the inertia factor k = 1 + MR²/I of the actual disks (mean
+//! over the samples' lattices, R = 1): fits `mu0`, `beta0`, value `cot_gamma0` (Eq 4.3's
+//! crossover). Ch. 4.4 says μ0 "estimated from the slope in the range 0 ≤ cot γ ≤ 2": the
+//! sliding branch Eq A.10, β + 1 = μ0 (1 + e) k cot γ, is also fitted by weighted least
+//! squares through the origin (μ0 = Σwxy/Σwx², x = (1 + e)k cot γ, y = β + 1, w = 1/se²;
+//! stderr (Σwx²)^−½ × max(1, √(χ²/dof))) on cot γ = 0.25, 0.5, 1, 2 for the main series
+//! (`mu0_slope`) and for δ = 2.15·10⁻² R (`mu0_slope_d0215`), with the same e and k.
+//! Size: the spread (sd) of the per-angle mean β over the angles at cot γ ≥ 2.5, per point
+//! count (series `beta flatness vs N`).
+//!
+//! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 65 s of CPU); smooth 3 × 4
+//! (cot γ = 0.5, 2, 5); tri0/tri30 3 × 2 each (cot γ = 0.5, 2, 3.33: at cot γ ≥ 5 a 2-sample
+//! mean has se ≈ 0.4, too coarse for a sign); d0215 4 × 3; n400 5 × 6 (≈ 0.3 s each): ≈ 50 s more. full: every
+//! series at the 14 angles of `ch4_common::tans` × 100 samples (≈ 26 min of CPU per 1600-point
+//! series, ≈ 7 min for 400 points).
+//! Not run (`Outcome::pending`): square-lattice disks, and 6400 points, which blow up at
+//! Δt = 10⁻³ and 5·10⁻⁴ R/c (see `PENDING_6400`).
+//!
+//! **Reference data:** `reference-data/fig4_06.json`.
+
+use super::ch4_common::{self as ch4, MAIN};
+use crate::fit::theory_fits::walton_crossover_cot;
+use crate::harness::{
+    Curve, Fidelity, FitParam, HarnessError, Outcome, PlotSpec, Point, Reproduction, RunConfig, RunResult, RunSpec,
+    Series,
+};
+use crate::lattice::Interior;
+use crate::scene::spec::LatticeSpec;
+use crate::theory::walton::beta_eq4_3;
+
+/// The case.
+pub struct Case;
+
+/// Why the 6400-point system is not run.
+const PENDING_6400: &str = "6400 + 6400 points blow up: at Δt = 10⁻³ R/c the energy error reaches 1.1 % at \
+t = 4 R/c, at Δt = 5·10⁻⁴ R/c 1.0 % at t = 7 R/c (tan γ = 0.2, seed 1; ≈ 4× the points and 2× the steps of a \
+1600-point impact). Not a step-size problem: the contact force is cut off at l_th = the disk's mean bond length \
+(Eq 1.16), which halves at 6400 points, so the force jumps by a0V0 e^(−a0 l_th) ≈ 45000 e^(−300 l_th) m c²/R per \
+point at the cut-off (of order 10 at 6400 points against 10⁻² at 1600); a 6400-point run needs a0 or l_th \
+rescaled, a change of the Ch. 4.1 model the text does not make (it stops at 1600: 'our results are restricted \
+to the case with the 1600 mass points as the maximum value').";
+
+/// The dissertation's Walton parameters (Ch. 4.3): e, μ0, β0, and k = 3 (Ch. 4.4, Eq 4.7).
+const DISSERTATION: (f64, f64, f64, f64) = (0.8, 0.18, 0.56, 3.0);
+/// Roughness of the Ch. 4.4 variant, R.
+const DELTA_SMALL: f64 = 2.15e-2;
+/// Points of the small system.
+const SMALL_POINTS: usize = 400;
+/// Angles of the sliding-branch slope fit (cot γ = 2, 1, 0.5, 0.25: "0 ≤ cot γ ≤ 2", Ch. 4.4).
+const SLOPE_TANS: [f64; 4] = [0.5, 1.0, 2.0, 4.0];
+
+struct Variant {
+    prefix: &'static str,
+    tans: Vec<f64>,
+    samples: u64,
+}
+
+fn variants(cfg: &RunConfig) -> Vec<Variant> {
+    let v = |prefix, tans: Vec<f64>, samples| Variant { prefix, tans, samples };
+    match cfg.fidelity {
+        Fidelity::Quick => vec![
+            v("smooth", vec![0.2, 0.5, 2.0], 4),
+            v("tri0", vec![0.3, 0.5, 2.0], 2),
+            v("tri30", vec![0.3, 0.5, 2.0], 2),
+            v("d0215", SLOPE_TANS.to_vec(), 3),
+            v("n400", vec![0.1, 0.15, 0.2, 0.25, 0.3], 6),
+        ],
+        Fidelity::Full => {
+            let t = ch4::tans(Fidelity::Full);
+            let n = ch4::samples(cfg);
+            ["smooth", "tri0", "tri30", "d0215", "n400"].into_iter().map(|p| v(p, t.clone(), n)).collect()
+        }
+    }
+}
+
+fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::SceneSpec {
+    match prefix {
+        "smooth" => ch4::scene(tan, ch4::POINTS, 0.0, seed),
+        "tri0" | "tri30" => {
+            let mut s = ch4::scene(tan, ch4::POINTS, ch4::DELTA, seed);
+            let theta = if prefix == "tri0" { 0.0 } else { std::f64::consts::PI / 6.0 };
+            s.bodies[0].lattice = LatticeSpec::MixedDisk {
+                interior: Interior::Triangular,
+                n: ch4::POINTS,
+                exterior_width: None,
+                theta,
+                roughness: ch4::DELTA,
+            };
+            s
+        }
+        "d0215" => ch4::scene(tan, ch4::POINTS, DELTA_SMALL, seed),
+        "n400" => ch4::scene(tan, SMALL_POINTS, ch4::DELTA, seed),
+        _ => unreachable!("unknown variant {prefix}"),
+    }
+}
+
+/// Weighted least squares through the origin of Eq A.10, β + 1 = μ0 (1 + e) k cot γ, over
+/// the points of `s` at the cot γ of [`SLOPE_TANS`]: (μ0, stderr).
+fn slope_mu0(s: &Series, e: f64, k: f64) -> Option<(f64, f64)> {
+    let pts: Vec<&Point> =
+        s.points.iter().filter(|p| SLOPE_TANS.iter().any(|t| (p.x * t - 1.0).abs() < 1e-9)).collect();
+    let w = |p: &Point| p.se.filter(|s| *s > 0.0).map(|s| 1.0 / (s * s));
+    let ws: Option<Vec<f64>> = pts.iter().map(|p| w(p)).collect();
+    let ws = ws?;
+    if pts.len() < 2 {
+        return None;
+    }
+    let x: Vec<f64> = pts.iter().map(|p| (1.0 + e) * k * p.x).collect();
+    let y: Vec<f64> = pts.iter().map(|p| p.mean + 1.0).collect();
+    let sxx: f64 = ws.iter().zip(&x).map(|(w, x)| w * x * x).sum();
+    let sxy: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * x * y).sum();
+    let mu = sxy / sxx;
+    let chi2: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * (y - mu * x).powi(2)).sum();
+    let birge = (chi2 / (pts.len() - 1) as f64).sqrt().max(1.0);
+    Some((mu, birge / sxx.sqrt()))
+}
+
+fn single(name: &str, quantity: &str, x: f64, y: f64) -> Series {
+    Series { name: name.into(), quantity: quantity.into(), points: Point::reduce(x, &[y]).into_iter().collect() }
+}
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig4_06"
+    }
+
+    fn title(&self) -> &'static str {
+        "Tangential restitution against cot γ with Walton's model"
+    }
+
+    fn claim(&self) -> &'static str {
+        "β(cot γ) of the rough random disk follows Walton's Eq 4.3 with β0 = 0.56, μ0 = 0.18; β ≈ −1 without roughness; β < 0 for the triangular-lattice disk."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some(ch4::POOL)
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        let mut runs = ch4::main_plan(cfg);
+        for v in variants(cfg) {
+            for &t in &v.tans {
+                for s in 0..v.samples {
+                    runs.push(ch4::run(v.prefix, t, s, variant_scene(v.prefix, t, ch4::seed(cfg, s))));
+                }
+            }
+        }
+        runs
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "cot γ".into(),
+                y_label: "tangential restitution β".into(),
+                series: vec![
+                    "beta rough".into(),
+                    "beta smooth".into(),
+                    "beta triangular th0".into(),
+                    "beta triangular th30".into(),
+                    "beta d=0.0215".into(),
+                    "beta N=400".into(),
+                ],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let beta = |prefix: &str, name: &str| ch4::series(runs, prefix, "beta", name, "β");
+        let main = beta(MAIN, "beta rough");
+        let w = ch4::walton_fit(runs, MAIN, &main).map_err(fail)?;
+        let (e, k) = (w.e, w.k);
+        out.values.insert("e_used".into(), e);
+        out.values.insert("inertia_factor".into(), k);
+        match &w.fit {
+            Ok(f) => {
+                for p in &f.params {
+                    out.fits.insert(p.name.clone(), FitParam { value: p.value, stderr: p.stderr });
+                }
+                if let Ok(c0) = walton_crossover_cot(f, e, k) {
+                    out.values.insert("cot_gamma0".into(), c0.value);
+                }
+                let (mu0, beta0) = (f.params[0].value, f.params[1].value);
+                out.notes.push(format!(
+                    "Walton fit (e = {e:.3}, k = 1 + MR²/I = {k:.4}, I/MR² = {:.4}): μ0 = {mu0:.4} ± {:.4}, β0 = {beta0:.3} ± {:.3}, chi2/dof = {}.",
+                    w.inertia,
+                    f.params[0].stderr,
+                    f.params[1].stderr,
+                    f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
+                ));
+                let xs: Vec<f64> = (0..=100).map(|i| 0.05 + 10.0 * f64::from(i) / 100.0).collect();
+                let y = xs.iter().map(|&c| beta_eq4_3(c, e, mu0, beta0, k).map_or(f64::NAN, |r| r.0)).collect();
+                out.curves.push(Curve::line("Eq 4.3, fitted", xs.clone(), y));
+                let (de, dmu, db, dk) = DISSERTATION;
+                let y = xs.iter().map(|&c| beta_eq4_3(c, de, dmu, db, dk).map_or(f64::NAN, |r| r.0)).collect();
+                out.curves.push(Curve::line("Eq 4.3, β0 = 0.56, μ0 = 0.18, e = 0.8", xs, y));
+            }
+            Err(err) => out.notes.push(format!("Walton fit failed: {err}")),
+        }
+        // μ0 from the sliding-branch slope (Ch. 4.4), main and δ = 2.15e-2 R.
+        let d0215 = beta("d0215", "beta d=0.0215");
+        let slope = slope_mu0(&main, e, k);
+        let slope_small = slope_mu0(&d0215, e, k);
+        if let Some((m, s)) = slope {
+            out.values.insert("mu0_slope".into(), m);
+            out.values.insert("mu0_slope_se".into(), s);
+        }
+        if let Some((m, s)) = slope_small {
+            out.values.insert("mu0_slope_d0215".into(), m);
+            out.values.insert("mu0_slope_d0215_se".into(), s);
+        }
+        if let (Some((a, sa)), Some((b, sb))) = (slope, slope_small) {
+            out.series.push(single("mu0 rough minus d0215", "μ0(δ=0.03) − μ0(δ=0.0215)", 0.0, a - b));
+            out.notes.push(format!(
+                "Sliding-branch slope (cot γ = 0.25–2): μ0 = {a:.4} ± {sa:.4} at δ = 0.03 R, {b:.4} ± {sb:.4} at δ = 0.0215 R."
+            ));
+        }
+        // Without roughness, triangular-lattice disks.
+        let smooth = beta("smooth", "beta smooth");
+        let tri0 = beta("tri0", "beta triangular th0");
+        let tri30 = beta("tri30", "beta triangular th30");
+        let z = tri0
+            .points
+            .iter()
+            .filter_map(|p| {
+                let q = tri30.points.iter().find(|q| q.x == p.x)?;
+                let s = (p.se?.powi(2) + q.se?.powi(2)).sqrt();
+                Some((p.mean - q.mean).abs() / s)
+            })
+            .fold(f64::NAN, f64::max);
+        if z.is_finite() {
+            out.series.push(single("triangular orientation z", "max |β(0°) − β(30°)|/se", 0.0, z));
+        }
+        // Size: spread of the per-angle mean β at cot γ ≥ 2.5 over angles both sizes share.
+        let small = beta("n400", "beta N=400");
+        let shared: Vec<f64> = small.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect();
+        let spread = |s: &Series| -> Option<f64> {
+            let m: Vec<f64> = s.points.iter().filter(|p| shared.contains(&p.x)).map(|p| p.mean).collect();
+            Point::reduce(0.0, &m).and_then(|p| p.sd)
+        };
+        let mut flat = vec![];
+        for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main)] {
+            if let Some(sd) = spread(s) {
+                flat.extend(Point::reduce(n as f64, &[sd]));
+                out.values.insert(format!("beta_spread_large_cot_n{n}"), sd);
+            }
+        }
+        out.pending.insert("beta_flattens_6400".into(), PENDING_6400.into());
+        out.series.push(Series {
+            name: "beta flatness vs N".into(),
+            quantity: "sd over cot γ ≥ 2.5 of the mean β".into(),
+            points: flat,
+        });
+        out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
+        for (p, s) in [
+            ("smooth", &smooth),
+            ("tri0", &tri0),
+            ("tri30", &tri30),
+            ("d0215", &d0215),
+            ("n400", &small),
+            (MAIN, &main),
+        ] {
+            let (wall, n) = ch4::cost(runs, p);
+            out.notes.push(format!(
+                "{p}: β at cot γ = {:?}: {:?} ({n} impacts, {:.2} s each)",
+                s.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+                s.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
+                wall / n.max(1) as f64
+            ));
+        }
+        let failed = ch4::failures(runs);
+        if !failed.is_empty() {
+            out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
+        }
+        out.pending.insert(
+            "beta0_square_nu0_1".into(),
+            "square-lattice disks (MixedDisk, square interior, k1/k2 from Eq 4.2 for ν = 0.1 and 0.3) not run in this \
+             session: lowest priority within the 150 s quick budget; a β0 needs ≥ 5 angles at cot γ ≥ 1.6 × ≥ 6 samples \
+             per ν (≈ 35 s of CPU each)"
+                .into(),
+        );
+        out.pending.insert(
+            "beta0_square_nu0_3".into(),
+            "see beta0_square_nu0_1 (the same square-lattice sweep at ν = 0.3)".into(),
+        );
+        out.series.extend([main, smooth, tri0, tri30, d0215, small]);
+        Ok(out)
+    }
+}
