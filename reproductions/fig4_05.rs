@@ -16,17 +16,29 @@
 //! `contact_x_max`: the largest |x| of the disk's centre at first or last contact (the wall
 //! ends at ±4 R, fixed); `energy_error`: the largest relative energy error of any run.
 //!
+//! **Diagnostic.** The preset samples the disk's points uniformly by area; Ch. 1.3's recipe is
+//! r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim). The same scene with polar
+//! sampling is run at cot γ = 3.33, 4, 5 (`e_plateau_polar`, series `e polar sampling`), to
+//! show how much of e's deviation is the sampling.
+//!
 //! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 1.1 s of CPU each: ≈ 65 s,
-//! shared with Figs 4.6 and 4.7); full: 14 angles × 100 samples (1400 impacts, ≈ 26 min of
-//! CPU).
+//! shared with Figs 4.6 and 4.7) and 3 × 3 polar (≈ 10 s); full: 14 angles × 100 samples
+//! (1400 impacts, ≈ 26 min of CPU) and the same for polar sampling.
 //!
 //! **Reference data:** `reference-data/fig4_05.json`.
 
 use super::ch4_common::{self as ch4, MAIN};
-use crate::harness::{HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::lattice::Sampling;
+use crate::scene::spec::LatticeSpec;
 
 /// The case.
 pub struct Case;
+
+/// Label prefix of the polar-sampling diagnostic.
+const POLAR: &str = "polar";
+/// Its angles at quick fidelity: cot γ = 5, 4, 3.33, inside the e average's range.
+const POLAR_TANS: [f64; 3] = [0.2, 0.25, 0.3];
 
 impl Reproduction for Case {
     fn id(&self) -> &'static str {
@@ -46,7 +58,21 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        ch4::main_plan(cfg)
+        let mut runs = ch4::main_plan(cfg);
+        let (tans, n) = match cfg.fidelity {
+            Fidelity::Quick => (POLAR_TANS.to_vec(), 3),
+            Fidelity::Full => (ch4::tans(Fidelity::Full), ch4::samples(cfg)),
+        };
+        for &t in &tans {
+            for s in 0..n {
+                let mut scene = ch4::scene(t, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
+                if let LatticeSpec::RandomDisk { sampling, .. } = &mut scene.bodies[0].lattice {
+                    *sampling = Sampling::Polar;
+                }
+                runs.push(ch4::run(POLAR, t, s, scene));
+            }
+        }
+        runs
     }
 
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
@@ -81,6 +107,24 @@ impl Reproduction for Case {
             points: e.points.iter().filter(|p| p.x <= ch4::E_RANGE.0).copied().collect(),
         };
         out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
+        // Diagnostic: the dissertation's literal sampling (Ch. 1.3, r uniform in [0, R]).
+        let polar = ch4::series(runs, POLAR, "e", "e polar sampling", "e");
+        if let Some(p) = ch4::e_plateau(runs, POLAR) {
+            out.values.insert("e_plateau_polar".into(), p.mean);
+            out.values.insert("e_plateau_polar_se".into(), p.se.unwrap_or(f64::NAN));
+            let b: Vec<f64> = ch4::samples_of(runs, POLAR, "beta").into_iter().map(|(_, b)| b).collect();
+            let bp = crate::harness::Point::reduce(0.0, &b);
+            out.notes.push(format!(
+                "Polar sampling (Ch. 1.3's literal recipe, r uniform in [0, R]; the preset samples by area): e on \
+                 2.5 ≤ cot γ ≤ 6 = {:.3} ± {:.3} ({} impacts); mean β over those angles {:.3} ± {:.3}.",
+                p.mean,
+                p.se.unwrap_or(f64::NAN),
+                p.n,
+                bp.map_or(f64::NAN, |q| q.mean),
+                bp.and_then(|q| q.se).unwrap_or(f64::NAN)
+            ));
+        }
+        out.series.push(polar);
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
         out.notes.push(format!(

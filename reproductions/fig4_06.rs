@@ -15,7 +15,11 @@
 //! roughness on either surface (`smooth`); the Fig 4.4a disk (`LatticeSpec::MixedDisk`,
 //! triangular interior, random exterior layer of 3 mean spacings, 1600 points, δ = 0.03 R)
 //! at orientations θ = 0 and 30° (`tri0`, `tri30`: the triangular lattice repeats every 60°);
-//! δ = 2.15·10⁻² R on both surfaces (`d0215`); 400 points in disk and wall (`n400`).
+//! δ = 2.15·10⁻² R on both surfaces (`d0215`); 400 points in disk and wall (`n400`); the
+//! Fig 4.4b disk (`MixedDisk`, square interior with next-nearest springs, random exterior
+//! layer, δ = 0.03 R) with k1 = E/(1 + ν), k2 = νE/(1 − ν²) (`theory::square_lattice::
+//! springs_for_axis`, Eq 4.2 along the lattice axis: ν = k2/(k1 + k2)) for ν = 0.1 and 0.3
+//! (`sq01`, `sq03`), E = 1 in the disk's bond-length unit.
 //! β = −v_t^(c)'/v_t^(c) of the contact point, v_t^(c) = v_x + ωR with ω = L/I (Eq A.3,
 //! `measure::restitution`).
 //!
@@ -28,31 +32,47 @@
 //! squares through the origin (μ0 = Σwxy/Σwx², x = (1 + e)k cot γ, y = β + 1, w = 1/se²;
 //! stderr (Σwx²)^−½ × max(1, √(χ²/dof))) on cot γ = 0.25, 0.5, 1, 2 for the main series
 //! (`mu0_slope`) and for δ = 2.15·10⁻² R (`mu0_slope_d0215`), with the same e and k.
-//! Size: the spread (sd) of the per-angle mean β over the angles at cot γ ≥ 2.5, per point
+//! Square disks: the text's β0 "are 0.49 and 0.51" is read as the plateau of Eq 4.3, here
+//! the mean β pooled over cot γ = 2, 3.33, 5 (past the dissertation's crossover cot γ0 = 1.6;
+//! `beta0_square_nu0_1`, `beta0_square_nu0_3`, and `beta_plateau` for the random disk at the
+//! same angles). Size: the spread (sd) of the per-angle mean β over the angles at cot γ ≥ 2.5, per point
 //! count (series `beta flatness vs N`).
 //!
-//! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 65 s of CPU); smooth 3 × 4
-//! (cot γ = 0.5, 2, 5); tri0/tri30 3 × 2 each (cot γ = 0.5, 2, 3.33: at cot γ ≥ 5 a 2-sample
-//! mean has se ≈ 0.4, too coarse for a sign); d0215 4 × 3; n400 5 × 6 (≈ 0.3 s each): ≈ 50 s more. full: every
-//! series at the 14 angles of `ch4_common::tans` × 100 samples (≈ 26 min of CPU per 1600-point
+//! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 65 s of CPU); smooth 3 angles
+//! (cot γ = 0.5, 2, 3.33, 4 samples: at cot γ = 5 the smooth
+//! disk's 3–4-sample mean has se ≈ 0.2); tri0/tri30 3 × 2 each (cot γ = 0.5, 2, 3.33: at cot γ ≥ 5 a 2-sample
+//! mean has se ≈ 0.4, too coarse for a sign); d0215 4 × 3; sq01/sq03
+//! 3 × 2 each (the pooled plateau mean then has se ≈ 0.2, coarser than its band: indicative
+//! only): ≈ 50 s more; n400 only at full (its claim is pending at quick, `PENDING_SIZE_QUICK`).
+//! full: every
+//! series (n400 included) at the 14 angles of `ch4_common::tans` × 100 samples (≈ 26 min of CPU per 1600-point
 //! series, ≈ 7 min for 400 points).
-//! Not run (`Outcome::pending`): square-lattice disks, and 6400 points, which blow up at
+//! Not run (`Outcome::pending`): 6400 points, which blow up at
 //! Δt = 10⁻³ and 5·10⁻⁴ R/c (see `PENDING_6400`).
 //!
 //! **Reference data:** `reference-data/fig4_06.json`.
 
 use super::ch4_common::{self as ch4, MAIN};
 use crate::fit::theory_fits::walton_crossover_cot;
+use crate::forces::SpringLaw;
 use crate::harness::{
     Curve, Fidelity, FitParam, HarnessError, Outcome, PlotSpec, Point, Reproduction, RunConfig, RunResult, RunSpec,
     Series,
 };
 use crate::lattice::Interior;
 use crate::scene::spec::LatticeSpec;
+use crate::theory::square_lattice::springs_for_axis;
 use crate::theory::walton::beta_eq4_3;
 
 /// The case.
 pub struct Case;
+
+/// Why the size comparison is not made at quick fidelity.
+const PENDING_SIZE_QUICK: &str = "not resolvable at quick fidelity: the 6-sample means of β at cot γ = 6.67 and \
+10 have standard errors 0.47 and 0.69 (sample sd ≈ 1.2–1.7, spin from the normal impact divided by v_t = \
+0.01–0.015c), larger than any flattening to detect; a trial with 400 points (5 angles × 6 samples, 0.3 s of \
+CPU per impact) gave spreads 0.07 (400) against 0.58 (1600), set by those errors. Run at full fidelity \
+(100 samples: 1400 impacts of 400 points, ≈ 7 min of CPU).";
 
 /// Why the 6400-point system is not run.
 const PENDING_6400: &str = "6400 + 6400 points blow up: at Δt = 10⁻³ R/c the energy error reaches 1.1 % at \
@@ -69,6 +89,9 @@ const DISSERTATION: (f64, f64, f64, f64) = (0.8, 0.18, 0.56, 3.0);
 const DELTA_SMALL: f64 = 2.15e-2;
 /// Points of the small system.
 const SMALL_POINTS: usize = 400;
+/// Angles of the plateau mean of β (cot γ = 5, 3.33, 2: past the dissertation's crossover
+/// cot γ0 = 1.6 of Eq 4.3 with β0 = 0.56, μ0 = 0.18, e = 0.8, k = 3).
+const PLATEAU_TANS: [f64; 3] = [0.2, 0.3, 0.5];
 /// Angles of the sliding-branch slope fit (cot γ = 2, 1, 0.5, 0.25: "0 ≤ cot γ ≤ 2", Ch. 4.4).
 const SLOPE_TANS: [f64; 4] = [0.5, 1.0, 2.0, 4.0];
 
@@ -82,16 +105,20 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
     let v = |prefix, tans: Vec<f64>, samples| Variant { prefix, tans, samples };
     match cfg.fidelity {
         Fidelity::Quick => vec![
-            v("smooth", vec![0.2, 0.5, 2.0], 4),
+            v("smooth", vec![0.3, 0.5, 2.0], 4),
             v("tri0", vec![0.3, 0.5, 2.0], 2),
             v("tri30", vec![0.3, 0.5, 2.0], 2),
             v("d0215", SLOPE_TANS.to_vec(), 3),
-            v("n400", vec![0.1, 0.15, 0.2, 0.25, 0.3], 6),
+            v("sq01", PLATEAU_TANS.to_vec(), 2),
+            v("sq03", PLATEAU_TANS.to_vec(), 2),
         ],
         Fidelity::Full => {
             let t = ch4::tans(Fidelity::Full);
             let n = ch4::samples(cfg);
-            ["smooth", "tri0", "tri30", "d0215", "n400"].into_iter().map(|p| v(p, t.clone(), n)).collect()
+            ["smooth", "tri0", "tri30", "d0215", "n400", "sq01", "sq03"]
+                .into_iter()
+                .map(|p| v(p, t.clone(), n))
+                .collect()
         }
     }
 }
@@ -113,6 +140,24 @@ fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::Scene
         }
         "d0215" => ch4::scene(tan, ch4::POINTS, DELTA_SMALL, seed),
         "n400" => ch4::scene(tan, SMALL_POINTS, ch4::DELTA, seed),
+        "sq01" | "sq03" => {
+            let nu = if prefix == "sq01" { 0.1 } else { 0.3 };
+            let mut s = ch4::scene(tan, ch4::POINTS, ch4::DELTA, seed);
+            // Eq 4.2 along the lattice axis (n_x n_y = 0): ν = k2/(k1 + k2); E = 1 in the
+            // disk's own bond-length unit (the random disk has E/k = 1.11, fig4_03).
+            let (k1, k2) = springs_for_axis(1.0, nu).expect("0 < ν < 0.5");
+            let disk = &mut s.bodies[0];
+            disk.lattice = LatticeSpec::MixedDisk {
+                interior: Interior::Square,
+                n: ch4::POINTS,
+                exterior_width: None,
+                theta: 0.0,
+                roughness: ch4::DELTA,
+            };
+            disk.springs.nearest = SpringLaw { ka: k1, kb: 1e-3, eta: 0.0 };
+            disk.springs.next_nearest = Some(SpringLaw { ka: k2, kb: 1e-3, eta: 0.0 });
+            s
+        }
         _ => unreachable!("unknown variant {prefix}"),
     }
 }
@@ -233,7 +278,7 @@ impl Reproduction for Case {
             out.values.insert("mu0_slope_d0215_se".into(), s);
         }
         if let (Some((a, sa)), Some((b, sb))) = (slope, slope_small) {
-            out.series.push(single("mu0 rough minus d0215", "μ0(δ=0.03) − μ0(δ=0.0215)", 0.0, a - b));
+            out.series.push(single("mu0 rough minus d0215", "μ0(δ = 0.03) − μ0(δ = 0.0215)", 0.0, a - b));
             out.notes.push(format!(
                 "Sliding-branch slope (cot γ = 0.25–2): μ0 = {a:.4} ± {sa:.4} at δ = 0.03 R, {b:.4} ± {sb:.4} at δ = 0.0215 R."
             ));
@@ -268,7 +313,12 @@ impl Reproduction for Case {
                 out.values.insert(format!("beta_spread_large_cot_n{n}"), sd);
             }
         }
-        out.pending.insert("beta_flattens_6400".into(), PENDING_6400.into());
+        if let [a, b] = flat.as_slice() {
+            out.values.insert("beta_spread_change_400_to_1600".into(), b.mean - a.mean);
+        } else {
+            out.pending.insert("beta_spread_change_400_to_1600".into(), PENDING_SIZE_QUICK.into());
+        }
+        out.pending.insert("beta_spread_change_1600_to_6400".into(), PENDING_6400.into());
         out.series.push(Series {
             name: "beta flatness vs N".into(),
             quantity: "sd over cot γ ≥ 2.5 of the mean β".into(),
@@ -295,18 +345,31 @@ impl Reproduction for Case {
         if !failed.is_empty() {
             out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
         }
-        out.pending.insert(
-            "beta0_square_nu0_1".into(),
-            "square-lattice disks (MixedDisk, square interior, k1/k2 from Eq 4.2 for ν = 0.1 and 0.3) not run in this \
-             session: lowest priority within the 150 s quick budget; a β0 needs ≥ 5 angles at cot γ ≥ 1.6 × ≥ 6 samples \
-             per ν (≈ 35 s of CPU each)"
-                .into(),
-        );
-        out.pending.insert(
-            "beta0_square_nu0_3".into(),
-            "see beta0_square_nu0_1 (the same square-lattice sweep at ν = 0.3)".into(),
-        );
-        out.series.extend([main, smooth, tri0, tri30, d0215, small]);
+        // β0 as the plateau mean (pooled samples at cot γ = 2, 3.33, 5) for the square disks
+        // and, for comparison, the main series.
+        let plateau = |prefix: &str| -> Option<Point> {
+            let v: Vec<f64> = ch4::samples_of(runs, prefix, "beta")
+                .into_iter()
+                .filter(|(c, _)| PLATEAU_TANS.iter().any(|t| (c * t - 1.0).abs() < 1e-9))
+                .map(|(_, b)| b)
+                .collect();
+            Point::reduce(0.0, &v)
+        };
+        for (prefix, name) in [(MAIN, "beta_plateau"), ("sq01", "beta0_square_nu0_1"), ("sq03", "beta0_square_nu0_3")] {
+            if let Some(p) = plateau(prefix) {
+                out.values.insert(name.into(), p.mean);
+                out.values.insert(format!("{name}_se"), p.se.unwrap_or(f64::NAN));
+                out.notes.push(format!(
+                    "{name}: mean β at cot γ = 2, 3.33, 5 = {:.3} ± {:.3} (se, {} impacts)",
+                    p.mean,
+                    p.se.unwrap_or(f64::NAN),
+                    p.n
+                ));
+            }
+        }
+        let sq01 = beta("sq01", "beta square nu=0.1");
+        let sq03 = beta("sq03", "beta square nu=0.3");
+        out.series.extend([main, smooth, tri0, tri30, d0215, small, sq01, sq03]);
         Ok(out)
     }
 }
