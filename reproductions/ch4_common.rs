@@ -96,12 +96,20 @@ pub fn series(runs: &[RunResult], prefix: &str, obs: &str, name: &str, quantity:
     Series::from_samples(name, quantity, &samples_of(runs, prefix, obs))
 }
 
-/// Mean e over every run of `prefix` with cot γ in [`E_RANGE`] (pooled samples).
+/// e averaged over cot γ in [`E_RANGE`] for runs `prefix`: each lattice sample's mean over
+/// those angles, then mean, sd and se over the samples (a lattice gives high or low e at
+/// every angle, so the impacts of one sample are not independent).
 pub fn e_plateau(runs: &[RunResult], prefix: &str) -> Option<Point> {
     let (lo, hi) = E_RANGE;
-    let e: Vec<f64> =
-        samples_of(runs, prefix, "e").into_iter().filter(|(c, _)| *c >= lo && *c <= hi).map(|(_, e)| e).collect();
-    Point::reduce(0.5 * (lo + hi), &e)
+    let mut by_sample: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+    for r in runs.iter().filter(|r| is(r, prefix)) {
+        let c = r.spec.coord("cot");
+        if let (true, Some(e)) = (c >= lo && c <= hi, r.get("e")) {
+            by_sample.entry(r.spec.coord("sample") as u64).or_default().push(e);
+        }
+    }
+    let means: Vec<f64> = by_sample.values().map(|v| v.iter().sum::<f64>() / v.len() as f64).collect();
+    Point::reduce(0.5 * (lo + hi), &means)
 }
 
 /// The impacting disk's I/(M R²) (about its centre of mass, unit point masses, R = 1) for

@@ -16,14 +16,20 @@
 //! `contact_x_max`: the largest |x| of the disk's centre at first or last contact (the wall
 //! ends at ±4 R, fixed); `energy_error`: the largest relative energy error of any run.
 //!
-//! **Diagnostic.** The preset samples the disk's points uniformly by area; Ch. 1.3's recipe is
-//! r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim). The same scene with polar
-//! sampling is run at cot γ = 3.33, 4, 5 (`e_plateau_polar`, series `e polar sampling`), to
-//! show how much of e's deviation is the sampling.
+//! `e_plateau_se` is the standard error over the lattice samples of each sample's mean e on
+//! that range: one lattice gives high or low e at every angle (sample means 0.59–0.90 with
+//! polar sampling), so the impacts at different angles are not independent.
+//!
+//! **Diagnostic (full fidelity only).** The preset samples the disk's points uniformly by
+//! area; Ch. 1.3's recipe is r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim).
+//! At full fidelity the same sweep is also run with polar sampling (`e_plateau_polar`, series
+//! `e polar sampling`). An exploration with the same 6 samples and angles as the quick plan
+//! (60 impacts) gave e on 2.5 ≤ cot γ ≤ 6 = 0.74 (uniform: 0.68) and the same β(cot γ) within
+//! its errors (plateau ≈ 0.0 ± 0.2).
 //!
 //! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 1.1 s of CPU each: ≈ 65 s,
-//! shared with Figs 4.6 and 4.7) and 3 × 3 polar (≈ 10 s); full: 14 angles × 100 samples
-//! (1400 impacts, ≈ 26 min of CPU) and the same for polar sampling.
+//! shared with Figs 4.6 and 4.7); full: 14 angles × 100 samples (1400 impacts, ≈ 26 min of
+//! CPU) and the same again with polar sampling.
 //!
 //! **Reference data:** `reference-data/fig4_05.json`.
 
@@ -37,8 +43,6 @@ pub struct Case;
 
 /// Label prefix of the polar-sampling diagnostic.
 const POLAR: &str = "polar";
-/// Its angles at quick fidelity: cot γ = 5, 4, 3.33, inside the e average's range.
-const POLAR_TANS: [f64; 3] = [0.2, 0.25, 0.3];
 
 impl Reproduction for Case {
     fn id(&self) -> &'static str {
@@ -59,12 +63,11 @@ impl Reproduction for Case {
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let mut runs = ch4::main_plan(cfg);
-        let (tans, n) = match cfg.fidelity {
-            Fidelity::Quick => (POLAR_TANS.to_vec(), 3),
-            Fidelity::Full => (ch4::tans(Fidelity::Full), ch4::samples(cfg)),
-        };
-        for &t in &tans {
-            for s in 0..n {
+        if cfg.fidelity == Fidelity::Quick {
+            return runs;
+        }
+        for &t in &ch4::tans(Fidelity::Full) {
+            for s in 0..ch4::samples(cfg) {
                 let mut scene = ch4::scene(t, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
                 if let LatticeSpec::RandomDisk { sampling, .. } = &mut scene.bodies[0].lattice {
                     *sampling = Sampling::Polar;
@@ -128,7 +131,7 @@ impl Reproduction for Case {
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
         out.notes.push(format!(
-            "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se, {} impacts); e at cot γ = {:?}: {:?}",
+            "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se over {} lattice samples); e at cot γ = {:?}: {:?}",
             plateau.mean,
             plateau.se.unwrap_or(f64::NAN),
             plateau.n,
