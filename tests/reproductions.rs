@@ -23,7 +23,9 @@ macro_rules! cases {
     };
 }
 
-cases!(fig2_02, fig2_03, fig2_04, fig2_05, fig2_06, fig2_07, fig2_08, fig2_09, fig2_10, fig4_03, fig4_05, fig4_06, fig4_07);
+cases!(
+    fig2_02, fig2_03, fig2_04, fig2_05, fig2_06, fig2_07, fig2_08, fig2_09, fig2_10, fig4_03, fig4_05, fig4_06, fig4_07
+);
 
 #[test]
 fn every_case_has_reference_data_and_a_test() {

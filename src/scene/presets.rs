@@ -139,14 +139,7 @@ pub const OBLIQUE_CH4_CONTACT_LEAD: f64 = 1.0;
 /// [`OBLIQUE_CH4_CONTACT_LEAD`], t_c = [`OBLIQUE_CH4_CONTACT_TIME`]) is at x = 0, the middle
 /// of the 8R wall. At grazing incidence (v_t = 0.6c) the disk slides ≈ 6 R during contact:
 /// started at x = 0 it would leave the wall at its fixed right end.
-pub fn oblique_ch4_centred(
-    gamma: f64,
-    v_n: f64,
-    n_disk: usize,
-    n_wall: usize,
-    roughness: f64,
-    seed: u64,
-) -> SceneSpec {
+pub fn oblique_ch4_centred(gamma: f64, v_n: f64, n_disk: usize, n_wall: usize, roughness: f64, seed: u64) -> SceneSpec {
     let mut scene = oblique_ch4(gamma, v_n, n_disk, n_wall, roughness, seed);
     let disk = &mut scene.bodies[0];
     let v_t = disk.velocity[0];
