@@ -10,6 +10,14 @@
 //! component of velocity is fixed as 0.1c": tan γ = 0.1 … 6, v_t = 0.01 … 0.6c, cot γ = 10 …
 //! 1/6). Sample s of base seed b has scene seed 1000 b + s: the disk's and wall's lattices and
 //! roughness differ by sample, and the same samples are used at every angle.
+//!
+//! **Cost.** One 1600 + 1600-point impact takes ≈ 1.0 s of CPU (≈ 12 000 Forest–Ruth steps).
+//! The three quick cases together (108 impacts: this plan's 60, fig4_06's 48) took 110 s of CPU
+//! (user time of `restitution run fig4_05 fig4_06 fig4_07 --quick --threads 1 --no-cache`);
+//! the harness's sum of per-run wall times was 165 s on the shared machine (load ≈ 6 on 2
+//! cores). Full fidelity: this plan 1400 impacts (≈ 24 min of CPU), fig4_05's polar sweep the
+//! same again, fig4_06's six 1600-point variants 8400 impacts (≈ 2.3 h) and its 400-point
+//! variant 1400 impacts (≈ 6 min): ≈ 3.2 h of CPU in all, ≈ 1.6 h on two free cores.
 
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
 use crate::scene::presets;
