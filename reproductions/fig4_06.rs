@@ -229,6 +229,8 @@ impl Reproduction for Case {
                     "beta triangular th30".into(),
                     "beta d=0.0215".into(),
                     "beta N=400".into(),
+                    "beta square nu=0.1".into(),
+                    "beta square nu=0.3".into(),
                 ],
                 ..Default::default()
             },
