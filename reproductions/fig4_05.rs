@@ -14,7 +14,9 @@
 //! as the one-point series `e drop small cot`. The
 //! series `e cot<=2.5` (the angles at cot γ ≤ 2.5) for the monotone decrease.
 //! `contact_x_max`: the largest |x| of the disk's centre at first or last contact (the wall
-//! ends at ±4 R, fixed); `energy_error`: the largest relative energy error of any run.
+//! ends at ±4 R, fixed); `energy_error`: the largest relative energy error of any run, and
+//! `e_error_from_energy`: the largest bound it puts on e, ε (1 + tan²γ)/(2e) (the total
+//! energy is 1 + tan²γ times the normal one, and e² is a ratio of normal energies).
 //!
 //! `e_plateau_se` is the standard error over the lattice samples of each sample's mean e on
 //! that range: one lattice gives high or low e at every angle (sample means 0.59–0.90 with
@@ -23,9 +25,9 @@
 //! **Diagnostic (full fidelity only).** The preset samples the disk's points uniformly by
 //! area; Ch. 1.3's recipe is r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim).
 //! At full fidelity the same sweep is also run with polar sampling (`e_plateau_polar`, series
-//! `e polar sampling`). An exploration with the same 6 samples and angles as the quick plan
-//! (60 impacts) gave e on 2.5 ≤ cot γ ≤ 6 = 0.74 (uniform: 0.68) and the same β(cot γ) within
-//! its errors (plateau ≈ 0.0 ± 0.2).
+//! `e polar sampling`). A reduced full sweep (`--full --samples 12`: 14 angles × 12 samples
+//! each way) gave e on 2.5 ≤ cot γ ≤ 6 = 0.729 ± 0.020 with polar sampling against
+//! 0.688 ± 0.016 by area, and no plateau of β either way.
 //!
 //! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 1.1 s of CPU each: ≈ 65 s,
 //! shared with Figs 4.6 and 4.7); full: 14 angles × 100 samples (1400 impacts, ≈ 26 min of
@@ -130,6 +132,13 @@ impl Reproduction for Case {
         out.series.push(polar);
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
+        // What the energy error can do to e: e² = E_n'/E_n, E_n = E (1 + tan²γ)⁻¹, so a
+        // relative error ε of the total E moves e by at most ε (1 + tan²γ)/(2e).
+        let de = runs
+            .iter()
+            .filter_map(|r| Some(r.get("energy_error")? * (1.0 + r.spec.coord("tan").powi(2)) / (2.0 * r.get("e")?)))
+            .fold(0.0, f64::max);
+        out.values.insert("e_error_from_energy".into(), de);
         out.notes.push(format!(
             "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se over {} lattice samples); e at cot γ = {:?}: {:?}",
             plateau.mean,
