@@ -5,6 +5,7 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
+mod ch4_common;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
@@ -15,6 +16,9 @@ pub mod fig2_08;
 pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
+pub mod fig4_05;
+pub mod fig4_06;
+pub mod fig4_07;
 pub mod stability_dt;
 mod wp_common;
 pub mod wp_model_a;
@@ -35,6 +39,9 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig2_09::Case,
         &fig2_10::Case,
         &fig4_03::Case,
+        &fig4_05::Case,
+        &fig4_06::Case,
+        &fig4_07::Case,
         &stability_dt::Case,
         &wp_model_a::Case,
         &wp_model_b::Case,

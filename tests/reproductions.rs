@@ -34,6 +34,9 @@ cases!(
     fig2_09,
     fig2_10,
     fig4_03,
+    fig4_05,
+    fig4_06,
+    fig4_07,
     stability_dt,
     wp_model_a,
     wp_model_b

@@ -1,0 +1,160 @@
+//! # Fig. 4.5 — normal restitution e against cot γ, random-lattice disk (Ch. 4.3)
+//!
+//! **Claim.** At fixed normal speed 0.1c, e is ≈ 0.8 on 2.5 ≤ cot γ ≤ 6 ("the approximate
+//! mean value of e in the range 2.5 ≤ cot γ ≤ 6") and "for small cot γ, e decreases as cot γ
+//! decreases" (Ch. 4.3, explained in Ch. 4.4 by the larger initial kinetic energy at grazing
+//! incidence).
+//!
+//! **Simulated.** The shared Ch. 4 plan (`ch4_common`, pool `ch4`): the rough 1600-point
+//! random disk on the rough 1600-point random wall at v_n = 0.1c, tan γ = 0.1 … 6, with the
+//! contact centred on the wall. e = −v_n'/v_n of the disk's centre of mass (Eq 1.1).
+//!
+//! **Measured.** `e_plateau`: mean e over every sample at 2.5 ≤ cot γ ≤ 6. `e_drop_small_cot`:
+//! `e_plateau` minus the mean e at the two smallest cot γ (1/6 and 1/4: 80.5°, 76°), also
+//! as the one-point series `e drop small cot`. The
+//! series `e cot<=2.5` (the angles at cot γ ≤ 2.5) for the monotone decrease.
+//! `contact_x_max`: the largest |x| of the disk's centre at first or last contact (the wall
+//! ends at ±4 R, fixed); `energy_error`: the largest relative energy error of any run, and
+//! `e_error_from_energy`: the largest bound it puts on e, ε (1 + tan²γ)/(2e) (the total
+//! energy is 1 + tan²γ times the normal one, and e² is a ratio of normal energies).
+//!
+//! `e_plateau_se` is the standard error over the lattice samples of each sample's mean e on
+//! that range: one lattice gives high or low e at every angle (sample means 0.59–0.90 with
+//! polar sampling), so the impacts at different angles are not independent.
+//!
+//! **Diagnostic (full fidelity only).** The preset samples the disk's points uniformly by
+//! area; Ch. 1.3's recipe is r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim).
+//! At full fidelity the same sweep is also run with polar sampling (`e_plateau_polar`, series
+//! `e polar sampling`). A reduced full sweep (`--full --samples 12`: 14 angles × 12 samples
+//! each way) gave e on 2.5 ≤ cot γ ≤ 6 = 0.729 ± 0.020 with polar sampling against
+//! 0.688 ± 0.016 by area, and no plateau of β either way.
+//!
+//! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 1.1 s of CPU each: ≈ 65 s,
+//! shared with Figs 4.6 and 4.7); full: 14 angles × 100 samples (1400 impacts, ≈ 26 min of
+//! CPU) and the same again with polar sampling.
+//!
+//! **Reference data:** `reference-data/fig4_05.json`.
+
+use super::ch4_common::{self as ch4, MAIN};
+use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::lattice::Sampling;
+use crate::scene::spec::LatticeSpec;
+
+/// The case.
+pub struct Case;
+
+/// Label prefix of the polar-sampling diagnostic.
+const POLAR: &str = "polar";
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig4_05"
+    }
+
+    fn title(&self) -> &'static str {
+        "Normal restitution against cot γ, random-lattice disk"
+    }
+
+    fn claim(&self) -> &'static str {
+        "At v_n = 0.1c, e ≈ 0.8 on 2.5 ≤ cot γ ≤ 6 and e decreases as cot γ decreases at small cot γ."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some(ch4::POOL)
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        let mut runs = ch4::main_plan(cfg);
+        if cfg.fidelity == Fidelity::Quick {
+            return runs;
+        }
+        for &t in &ch4::tans(Fidelity::Full) {
+            for s in 0..ch4::samples(cfg) {
+                let mut scene = ch4::scene(t, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
+                if let LatticeSpec::RandomDisk { sampling, .. } = &mut scene.bodies[0].lattice {
+                    *sampling = Sampling::Polar;
+                }
+                runs.push(ch4::run(POLAR, t, s, scene));
+            }
+        }
+        runs
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "cot γ".into(),
+                y_label: "normal restitution e".into(),
+                series: vec!["e rough".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let e = ch4::series(runs, MAIN, "e", "e rough", "e");
+        let plateau = ch4::e_plateau(runs, MAIN).ok_or_else(|| fail("no run at 2.5 ≤ cot γ ≤ 6".into()))?;
+        out.values.insert("e_plateau".into(), plateau.mean);
+        out.values.insert("e_plateau_se".into(), plateau.se.unwrap_or(f64::NAN));
+        let small: Vec<f64> = e.points.iter().take(2).map(|p| p.mean).collect();
+        if small.len() == 2 {
+            let e_small = 0.5 * (small[0] + small[1]);
+            out.values.insert("e_small_cot".into(), e_small);
+            out.values.insert("e_drop_small_cot".into(), plateau.mean - e_small);
+            out.series.push(Series {
+                name: "e drop small cot".into(),
+                quantity: "e(2.5 ≤ cot γ ≤ 6) − e(two smallest cot γ)".into(),
+                points: crate::harness::Point::reduce(0.0, &[plateau.mean - e_small]).into_iter().collect(),
+            });
+        }
+        let low = Series {
+            name: "e cot<=2.5".into(),
+            quantity: "e".into(),
+            points: e.points.iter().filter(|p| p.x <= ch4::E_RANGE.0).copied().collect(),
+        };
+        out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
+        // Diagnostic: the dissertation's literal sampling (Ch. 1.3, r uniform in [0, R]).
+        let polar = ch4::series(runs, POLAR, "e", "e polar sampling", "e");
+        if let Some(p) = ch4::e_plateau(runs, POLAR) {
+            out.values.insert("e_plateau_polar".into(), p.mean);
+            out.values.insert("e_plateau_polar_se".into(), p.se.unwrap_or(f64::NAN));
+            let b: Vec<f64> = ch4::samples_of(runs, POLAR, "beta").into_iter().map(|(_, b)| b).collect();
+            let bp = crate::harness::Point::reduce(0.0, &b);
+            out.notes.push(format!(
+                "Polar sampling (Ch. 1.3's literal recipe, r uniform in [0, R]; the preset samples by area): e on \
+                 2.5 ≤ cot γ ≤ 6 = {:.3} ± {:.3} ({} impacts); mean β over those angles {:.3} ± {:.3}.",
+                p.mean,
+                p.se.unwrap_or(f64::NAN),
+                p.n,
+                bp.map_or(f64::NAN, |q| q.mean),
+                bp.and_then(|q| q.se).unwrap_or(f64::NAN)
+            ));
+        }
+        out.series.push(polar);
+        let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
+        out.values.insert("energy_error".into(), worst);
+        // What the energy error can do to e: e² = E_n'/E_n, E_n = E (1 + tan²γ)⁻¹, so a
+        // relative error ε of the total E moves e by at most ε (1 + tan²γ)/(2e).
+        let de = runs
+            .iter()
+            .filter_map(|r| Some(r.get("energy_error")? * (1.0 + r.spec.coord("tan").powi(2)) / (2.0 * r.get("e")?)))
+            .fold(0.0, f64::max);
+        out.values.insert("e_error_from_energy".into(), de);
+        out.notes.push(format!(
+            "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se over {} lattice samples); e at cot γ = {:?}: {:?}",
+            plateau.mean,
+            plateau.se.unwrap_or(f64::NAN),
+            plateau.n,
+            e.points.iter().map(|p| (p.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+            e.points.iter().map(|p| (p.mean * 1e3).round() / 1e3).collect::<Vec<_>>()
+        ));
+        let failed = ch4::failures(runs);
+        if !failed.is_empty() {
+            out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
+        }
+        let (wall, n) = ch4::cost(runs, MAIN);
+        out.notes.push(format!("{n} impacts, {wall:.1} s of CPU ({:.2} s each).", wall / n.max(1) as f64));
+        out.series.push(e);
+        out.series.push(low);
+        Ok(out)
+    }
+}
