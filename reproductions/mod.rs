@@ -15,6 +15,7 @@ pub mod fig2_08;
 pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
+pub mod fig5_06;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
@@ -31,6 +32,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig2_09::Case,
         &fig2_10::Case,
         &fig4_03::Case,
+        &fig5_06::Case,
     ]
 }
 

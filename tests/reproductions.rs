@@ -23,7 +23,7 @@ macro_rules! cases {
     };
 }
 
-cases!(fig2_02, fig2_03, fig2_04, fig2_05, fig2_06, fig2_07, fig2_08, fig2_09, fig2_10, fig4_03);
+cases!(fig2_02, fig2_03, fig2_04, fig2_05, fig2_06, fig2_07, fig2_08, fig2_09, fig2_10, fig4_03, fig5_06);
 
 #[test]
 fn every_case_has_reference_data_and_a_test() {

@@ -123,3 +123,127 @@ pub fn oblique_ch4(gamma: f64, v_n: f64, n_disk: usize, n_wall: usize, roughness
         dashpot: Default::default(),
     }
 }
+
+/// The oblique disk–wall scene of Ch. 5.1: a random disk of `n_disk` points (radius R, k_a^(d) = 1,
+/// k_b = 10⁻³ k_a) hits a random `n_wall`-point 8R × 2R wall (k_a^(w) = `wall_ka_ratio` k_a^(d),
+/// k_b^(w) = 10⁻³ k_a^(w); sides AND bottom fixed) at speed |v(0)| = `speed` (c) and incidence
+/// `gamma` (rad from the normal): v_t = |v| sin γ, v_n = |v| cos γ. Surface roughness δ =
+/// `roughness` (R) on both bodies; a0 = 300/R, V0 = a0 m c² R/2; Forest–Ruth, Δt = 10⁻³ R/c.
+///
+/// Springs are read in bond-length units with the disk's mean bond length as the unit for both
+/// bodies (as [`oblique_ch4`]): Ch. 5's 800 + 4000 points (the same density) keep the ratio
+/// k_a^(w)/k_a^(d) = 1/100, so the soft wall's sound speed is 0.1 c.
+///
+/// **Start.** The lattices are built once here (the same seed gives the same lattices when the
+/// scene is run) and the disk is lifted so that its lowest point is `l_th` + 0.005 R above the
+/// highest point of the wall's top surface: no point feels the wall at t = 0 and the free flight
+/// lasts 0.005 R / v_n (at Ψ₁ = 10, v_n = 0.01 c, this is 0.5 R/c instead of the 27 R/c a fixed
+/// margin like [`oblique_ch4`]'s would cost). The start x is chosen so that the contact is centred
+/// on the wall: x0 = −v_t (t_free + t_c/2) with the contact-time estimate
+/// [`ch5_contact_time_estimate`].
+pub fn oblique_ch5(
+    gamma: f64,
+    speed: f64,
+    n_disk: usize,
+    n_wall: usize,
+    wall_ka_ratio: f64,
+    roughness: f64,
+    seed: u64,
+) -> SceneSpec {
+    let a0 = 300.0;
+    let (v_t, v_n) = (speed * gamma.sin(), speed * gamma.cos());
+    let law = |ka: f64| SpringLaw { ka, kb: 1e-3 * ka, eta: 0.0 };
+    let margin = 0.005;
+    let provisional_lift = 1.0 + 0.5 + 10.0 * roughness;
+    let mut spec = SceneSpec {
+        bodies: vec![
+            BodySpec {
+                name: "disk".into(),
+                lattice: LatticeSpec::RandomDisk {
+                    n: n_disk,
+                    radius: 1.0,
+                    sampling: Sampling::Uniform,
+                    roughness,
+                    roughness_mode: Default::default(),
+                    options: Default::default(),
+                },
+                springs: SpringsSpec {
+                    nearest: law(1.0),
+                    next_nearest: None,
+                    unit: StiffnessUnit::BondLength,
+                    unit_body: None,
+                },
+                point_mass: 1.0,
+                position: [0.0, provisional_lift],
+                velocity: [v_t, -v_n],
+                omega: 0.0,
+                temperature: 0.0,
+                fixed: vec![],
+            },
+            BodySpec {
+                name: "wall".into(),
+                lattice: LatticeSpec::RandomRect { n: n_wall, width: 8.0, height: 2.0, roughness },
+                springs: SpringsSpec {
+                    nearest: law(wall_ka_ratio),
+                    next_nearest: None,
+                    unit: StiffnessUnit::BondLength,
+                    unit_body: Some("disk".into()),
+                },
+                point_mass: 1.0,
+                position: [0.0, 0.0],
+                velocity: [0.0, 0.0],
+                omega: 0.0,
+                temperature: 0.0,
+                fixed: vec![Side::Left, Side::Right, Side::Bottom],
+            },
+        ],
+        interactions: vec![InteractionSpec::SurfaceContact {
+            disk: "disk".into(),
+            wall: "wall".into(),
+            a0,
+            v0: a0 / 2.0,
+            l_th: None,
+        }],
+        integrator: Method::ForestRuth,
+        dt: 1e-3,
+        stop: StopRule { t_max: 1.0, at_separation: true, after: 0.0 },
+        seed,
+        checks: Checks::default(),
+        dashpot: Default::default(),
+    };
+    // The gap between the disk's lowest point and the wall's highest top point, from the built lattices.
+    let (lift, gap) = match spec.build() {
+        Ok(sim) => {
+            let p = sim.state.split();
+            let (disk, wall) = (sim.body("disk").expect("named"), sim.body("wall").expect("named"));
+            let low = disk.range.clone().map(|i| p.y[i]).fold(f64::INFINITY, f64::min) - provisional_lift;
+            let high = wall.top.iter().map(|&i| p.y[i as usize]).fold(f64::NEG_INFINITY, f64::max);
+            (high - low + disk.spacing + margin, disk.spacing + margin)
+        }
+        // An invalid scene keeps the provisional lift; running it reports the error.
+        Err(_) => (provisional_lift, provisional_lift - 1.0),
+    };
+    // Free flight until the lowest point reaches the highest wall point.
+    let t_free = gap / v_n.max(1e-12);
+    let t_c = ch5_contact_time_estimate(v_n, wall_ka_ratio);
+    spec.bodies[0].position = [-v_t * (t_free + 0.5 * t_c), lift];
+    spec.stop.t_max = t_free + 4.0 * t_c + 20.0;
+    spec
+}
+
+/// A rough estimate of the contact time (R/c) of Ch. 5's disk on its wall at normal speed `v_n`
+/// (c), used only to centre the contact on the wall and to bound the run ([`oblique_ch5`]).
+///
+/// Measured with `examples/ch5_scene.rs` and `restitution scene` (800 + 4000 points, seed 1):
+/// hard wall (k_a^(w) = 10 k_a^(d)), |v| = 0.1 c: t_contact = 12.5, 10.0, 13.5 R/c at γ = 0°, 60°,
+/// 80°; soft wall (k_a^(w) = k_a^(d)/100), γ = 0°, v_n = 0.1 c: 81 R/c at δ = 0 and 124 R/c at
+/// δ = 0.01 R (the wall's sound speed is 0.1 c: the contact is long and repeated). The estimate
+/// is 12 R/c for walls at least as hard as the disk and 100 R/c for softer ones, whatever v_n.
+pub fn ch5_contact_time_estimate(v_n: f64, wall_ka_ratio: f64) -> f64 {
+    let _ = v_n;
+    if wall_ka_ratio >= 1.0 {
+        12.0
+    } else {
+        100.0
+    }
+}
