@@ -5,6 +5,7 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
+mod ch5_common;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
@@ -15,7 +16,11 @@ pub mod fig2_08;
 pub mod fig2_09;
 pub mod fig2_10;
 pub mod fig4_03;
+pub mod fig5_02;
+pub mod fig5_04;
+pub mod fig5_05;
 pub mod fig5_06;
+pub mod fig5_07;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
@@ -32,7 +37,11 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig2_09::Case,
         &fig2_10::Case,
         &fig4_03::Case,
+        &fig5_02::Case,
+        &fig5_04::Case,
+        &fig5_05::Case,
         &fig5_06::Case,
+        &fig5_07::Case,
     ]
 }
 

@@ -23,7 +23,10 @@ macro_rules! cases {
     };
 }
 
-cases!(fig2_02, fig2_03, fig2_04, fig2_05, fig2_06, fig2_07, fig2_08, fig2_09, fig2_10, fig4_03, fig5_06);
+cases!(
+    fig2_02, fig2_03, fig2_04, fig2_05, fig2_06, fig2_07, fig2_08, fig2_09, fig2_10, fig4_03, fig5_02, fig5_04,
+    fig5_05, fig5_06, fig5_07
+);
 
 #[test]
 fn every_case_has_reference_data_and_a_test() {

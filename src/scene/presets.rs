@@ -140,7 +140,8 @@ pub fn oblique_ch4(gamma: f64, v_n: f64, n_disk: usize, n_wall: usize, roughness
 /// lasts 0.005 R / v_n (at Ψ₁ = 10, v_n = 0.01 c, this is 0.5 R/c instead of the 27 R/c a fixed
 /// margin like [`oblique_ch4`]'s would cost). The start x is chosen so that the contact is centred
 /// on the wall: x0 = −v_t (t_free + t_c/2) with the contact-time estimate
-/// [`ch5_contact_time_estimate`].
+/// [`ch5_contact_time_estimate`], but never beyond x0 = −3 R: a soft-wall contact of ≈ 100 R/c at
+/// v_t ≈ 0.1 c slides ≈ 10 R, more than the 8R wall, and then starts near its left end.
 pub fn oblique_ch5(
     gamma: f64,
     speed: f64,
@@ -226,7 +227,9 @@ pub fn oblique_ch5(
     // Free flight until the lowest point reaches the highest wall point.
     let t_free = gap / v_n.max(1e-12);
     let t_c = ch5_contact_time_estimate(v_n, wall_ka_ratio);
-    spec.bodies[0].position = [-v_t * (t_free + 0.5 * t_c), lift];
+    // Never start beyond x = −3 R (the wall spans ±4 R): a contact longer than the wall allows
+    // (v_t t_c > 6 R, soft wall at grazing incidence) then starts near the wall's left end.
+    spec.bodies[0].position = [(-v_t * (t_free + 0.5 * t_c)).max(-3.0), lift];
     spec.stop.t_max = t_free + 4.0 * t_c + 20.0;
     spec
 }

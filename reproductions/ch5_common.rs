@@ -1,0 +1,187 @@
+//! The run plan and reductions shared by the Ch. 5 cases (Figs 5.2, 5.4, 5.5, 5.7): one impact
+//! of `scene::presets::oblique_ch5` per (wall, Ψ₁, sample), |v(0)| = 0.1 c, δ = 0.03 R.
+//!
+//! Samples differ by seed (lattices and roughness): sample k of base seed s has seed s·1000 + k.
+//! Labels name the job exactly (`soft_p6_s0`), so the cases of pool `ch5` share their runs.
+
+use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
+use crate::scene::presets;
+use std::collections::BTreeMap;
+
+/// |v(0)|, c (Ch. 5.1).
+pub const SPEED: f64 = 0.1;
+/// Roughness δ, R (Ch. 5.1).
+pub const ROUGHNESS: f64 = 0.03;
+/// k_a^(w)/k_a^(d) of the soft wall (Ch. 5.1).
+pub const SOFT: f64 = 0.01;
+/// k_a^(w)/k_a^(d) of the hard wall (Ch. 5.4, Fig. 5.5).
+pub const HARD: f64 = 10.0;
+/// Points of the disk and the wall (Ch. 5.1).
+pub const POINTS: (usize, usize) = (800, 4000);
+
+/// Ψ₁ values of the full sweep (the dissertation's are not in the text; Fig. 5.2 needs the
+/// peak near 6 and the Eq. 5.10 fit the large angles).
+pub const FULL_PSI1: [f64; 12] = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0];
+
+/// One impact at Ψ₁ = tan γ on a wall `wall` (k_a^(w)/k_a^(d)), at speed `speed`.
+pub fn run(prefix: &str, wall: f64, psi1: f64, speed: f64, sample: u64, cfg: &RunConfig) -> RunSpec {
+    let seed = cfg.seed * 1000 + sample;
+    let scene = presets::oblique_ch5(psi1.atan(), speed, POINTS.0, POINTS.1, wall, ROUGHNESS, seed);
+    let coords = BTreeMap::from([
+        ("psi1".into(), psi1),
+        ("sample".into(), sample as f64),
+        ("wall".into(), wall),
+        ("speed".into(), speed),
+    ]);
+    RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
+}
+
+/// The soft-wall sweep of Figs 5.2, 5.4 and 5.7 (pool `ch5`). Quick: Ψ₁ = 1, 3, 6, 10 × 2
+/// samples; full: [`FULL_PSI1`] × 100 samples.
+pub fn soft_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+    let (psi, n): (Vec<f64>, u64) = match cfg.fidelity {
+        Fidelity::Quick => (vec![1.0, 3.0, 6.0, 10.0], cfg.samples_or(2) as u64),
+        Fidelity::Full => (FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
+    };
+    psi.iter().flat_map(|&p| (0..n).map(move |k| (p, k))).map(|(p, k)| run("soft", SOFT, p, SPEED, k, cfg)).collect()
+}
+
+/// Series of observable `obs` against Ψ₁ over the runs whose label starts with `prefix`.
+pub fn series(runs: &[RunResult], prefix: &str, obs: &str, name: &str) -> Series {
+    let s: Vec<(f64, f64)> = runs
+        .iter()
+        .filter(|r| r.spec.label.starts_with(prefix))
+        .filter_map(|r| r.get(obs).map(|v| (r.spec.coord("psi1"), v)))
+        .collect();
+    Series::from_samples(name, obs, &s)
+}
+
+/// How the runs with `prefix` ended: (succeeded, failed, first failure, CPU seconds).
+pub fn tally(runs: &[RunResult], prefix: &str) -> (usize, usize, Option<String>, f64) {
+    let mine: Vec<&RunResult> = runs.iter().filter(|r| r.spec.label.starts_with(prefix)).collect();
+    let failed: Vec<&&RunResult> = mine.iter().filter(|r| r.result.is_err()).collect();
+    let first =
+        failed.first().map(|r| format!("{}: {}", r.spec.label, r.result.as_ref().err().cloned().unwrap_or_default()));
+    (mine.len() - failed.len(), failed.len(), first, mine.iter().map(|r| r.wall_s).sum())
+}
+
+/// The Ψ₁ of the largest mean of `s` and that mean.
+pub fn peak(s: &Series) -> Option<(f64, f64)> {
+    s.points.iter().map(|p| (p.x, p.mean)).max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// Means of `s` as (x, mean) pairs.
+pub fn means(s: &Series) -> Vec<(f64, f64)> {
+    s.points.iter().map(|p: &Point| (p.x, p.mean)).collect()
+}
+
+/// e_α = −(v(t_f)·n_α)/(v(0)·n_α) with n_α = cos α n − sin α t (Ch. 5.2; t = x̂, n = ŷ) from a
+/// run's centre-of-mass velocities before and after.
+pub fn e_alpha(r: &RunResult, tan_alpha: f64) -> Option<f64> {
+    let (vx0, vy0, vx1, vy1) = (r.get("vx_before")?, r.get("vy_before")?, r.get("vx_after")?, r.get("vy_after")?);
+    let a = tan_alpha.atan();
+    let (nx, ny) = (-a.sin(), a.cos());
+    Some(-(vx1 * nx + vy1 * ny) / (vx0 * nx + vy0 * ny))
+}
+
+/// The note that says what a failed sweep cost and why it failed.
+pub fn failure_note(what: &str, t: &(usize, usize, Option<String>, f64)) -> String {
+    format!(
+        "{what}: {} of {} runs failed ({:.1} s of CPU in all){}",
+        t.1,
+        t.0 + t.1,
+        t.3,
+        t.2.as_ref().map_or(String::new(), |f| format!("; first: {f}"))
+    )
+}
+
+/// Poisson's ratio the dissertation quotes for its lattice (Ch. 5.1).
+pub const NU_DISSERTATION: f64 = 0.075;
+/// Poisson's ratio of our random lattice (fig4_03, measured).
+pub const NU_OURS: f64 = 0.25;
+/// |x_c − x_a| of Ch. 5.2, R.
+pub const XC_XA: f64 = 0.55;
+/// e_α of Fig. 5.2 ("the value in the normal impact").
+pub const E_ALPHA: f64 = 0.95;
+/// Angles with fewer successful runs than this are left out of the analysis.
+pub const MIN_RUNS_PER_ANGLE: usize = 2;
+/// Fewest angles the analysis needs (a peak needs a point on each side).
+pub const MIN_ANGLES: usize = 3;
+
+/// What the soft-wall sweep (or any sweep with `prefix`) reduces to.
+pub struct Sweep {
+    /// e against Ψ₁.
+    pub e: Series,
+    /// μ = |J·t|/|J·n| against Ψ₁.
+    pub mu: Series,
+    /// Contact time against Ψ₁.
+    pub t_contact: Series,
+    /// The Ψ₁ values with at least [`MIN_RUNS_PER_ANGLE`] successful runs, with mean e, mean μ.
+    pub angles: Vec<(f64, f64, f64)>,
+}
+
+/// Reduces the runs with `prefix`; `Err` (the reason, for `pending`) when too few runs
+/// succeeded.
+pub fn sweep(runs: &[RunResult], prefix: &str) -> Result<Sweep, String> {
+    let e = series(runs, prefix, "e", &format!("e {prefix}"));
+    let mu = series(runs, prefix, "mu", &format!("mu {prefix}"));
+    let t_contact = series(runs, prefix, "t_contact", &format!("t_contact {prefix}"));
+    let angles: Vec<(f64, f64, f64)> = e
+        .points
+        .iter()
+        .filter(|p| p.n >= MIN_RUNS_PER_ANGLE)
+        .filter_map(|p| mu.points.iter().find(|q| q.x == p.x).map(|q| (p.x, p.mean, q.mean)))
+        .collect();
+    if angles.len() < MIN_ANGLES {
+        let t = tally(runs, prefix);
+        return Err(format!(
+            "only {} angles have ≥ {MIN_RUNS_PER_ANGLE} successful runs (need {MIN_ANGLES}); {}",
+            angles.len(),
+            failure_note("the sweep", &t)
+        ));
+    }
+    Ok(Sweep { e, mu, t_contact, angles })
+}
+
+/// tan α of Eq. 5.3–5.4 (corrected Eq. 5.3, `theory::louge_tilt`) at friction `mu`, Poisson's
+/// ratio `nu` and |x_c − x_a| = [`XC_XA`].
+pub fn tan_alpha(mu: f64, nu: f64) -> Option<f64> {
+    use crate::theory::louge_tilt::{tan_alpha_eq5_4, theta_eq5_3};
+    tan_alpha_eq5_4(theta_eq5_3(nu, mu).ok()?, XC_XA, 1.0).ok()
+}
+
+/// Eq. 5.5 (the chain Eq. 5.3 → 5.4 → 5.6, 5.8 → 5.7 → 5.5, `theory::louge_tilt::cor_of_psi1`)
+/// at each angle of `s` with the measured μ there, Poisson's ratio `nu`, and e_α from
+/// `e_alpha(psi1, tan α)`; angles where the chain is undefined are skipped.
+pub fn cor_curve(s: &Sweep, nu: f64, e_alpha: impl Fn(f64, f64) -> Option<f64>) -> (Vec<f64>, Vec<f64>) {
+    use crate::theory::louge_tilt::{cor_of_psi1, TiltParams};
+    let mut x = Vec::new();
+    let mut y = Vec::new();
+    for &(psi, _, mu) in &s.angles {
+        let Some(ta) = tan_alpha(mu, nu) else { continue };
+        let Some(ea) = e_alpha(psi, ta) else { continue };
+        let p = TiltParams { nu, xc_xa: XC_XA, e_alpha: ea, k: 3.0 };
+        if let Ok(e) = cor_of_psi1(psi, mu, &p) {
+            x.push(psi);
+            y.push(e);
+        }
+    }
+    (x, y)
+}
+
+/// Mean e_α over the runs with `prefix` at Ψ₁ = `psi1`, with tan α from that angle's mean μ.
+pub fn mean_e_alpha(runs: &[RunResult], prefix: &str, psi1: f64, tan_alpha: f64) -> Option<f64> {
+    let v: Vec<f64> = runs
+        .iter()
+        .filter(|r| r.spec.label.starts_with(prefix) && r.spec.coord("psi1") == psi1)
+        .filter_map(|r| e_alpha(r, tan_alpha))
+        .collect();
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+/// Mean of (theory − data) over the x where both exist.
+pub fn mean_difference(theory: &(Vec<f64>, Vec<f64>), data: &[(f64, f64, f64)]) -> Option<f64> {
+    let d: Vec<f64> =
+        theory.0.iter().zip(&theory.1).filter_map(|(x, t)| data.iter().find(|a| a.0 == *x).map(|a| t - a.1)).collect();
+    (!d.is_empty()).then(|| d.iter().sum::<f64>() / d.len() as f64)
+}

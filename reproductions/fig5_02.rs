@@ -1,0 +1,210 @@
+//! # Fig. 5.2 — e against Ψ₁ = tan γ on a soft wall, |v(0)| = 0.1 c (Ch. 5.2)
+//!
+//! **Claim.** "COR increases with increasing Ψ₁ to exceed unity, and has a peak around
+//! Ψ₁ = 6.0"; Eq. 5.5 with e_α = 0.95 and |x_c − x_a| = 0.55R, using μ(Ψ₁) measured at each
+//! angle, "is qualitatively consistent with our numerical result, though the theoretical value
+//! is smaller than the observed value". Ch. 5.4 adds: e does not exceed 1 when Ψ₁ is changed
+//! at fixed v_n; at |v| = 0.01 c the peak moves to larger γ; a 400 + 2000-point system gives
+//! similar results.
+//!
+//! **Simulated (pool `ch5`, shared with Figs 5.4 and 5.7).** Ch. 5.1's scene
+//! (`scene::presets::oblique_ch5`): an 800-point random disk (k_a^(d) = 1, k_b = 10⁻³ k_a in the
+//! crate's bond-length reading) on a 4000-point 8R × 2R random wall at the same density with
+//! k_a^(w) = k_a^(d)/100 (the disk's bond length as unit for both), sides and bottom fixed,
+//! δ = 0.03 R on both surfaces, a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c, v_t = |v| sin γ,
+//! v_n = |v| cos γ, Forest–Ruth at Δt = 10⁻³ R/c; the disk starts l_th + 0.005 R above the
+//! highest wall point, the contact centred on the wall (`ch5_common`).
+//!
+//! **Theory.** Eq. 5.5 through Eqs. 5.3 (corrected, `theory::louge_tilt`), 5.4, 5.6, 5.7, 5.8
+//! (corrected) with the measured mean μ at each angle, e_α = 0.95, |x_c − x_a| = 0.55 R, for
+//! the dissertation's ν = 0.075 and for our lattice's ν = 0.25 (fig4_03); the curves join the
+//! angles by straight lines (the dissertation used a cubic spline).
+//!
+//! **Status.** At |v(0)| = 0.1 c every soft-wall impact tried blows up: a disk surface point
+//! passes through a wall surface spring (`forces::surface`, `Fault::Penetration`) 3–50 R/c into
+//! the contact, at γ = 0°, 45°, 60°, 80° and for δ = 0.03, 0.02, 0.01 R (δ = 0 survives at
+//! γ = 0°: e = 0.21, t_contact = 81 R/c, 20 s; δ = 0.01 R survives at γ = 0° only), at |v| =
+//! 0.05 c and 0.03 c too, and with Δt = 2.5·10⁻⁴ R/c at the same instant (so not a step-size
+//! error). The impact speed equals the soft wall's sound speed (0.1 c). At |v| = 0.01 c the
+//! same scene runs (γ = 45°: e = 0.83, μ = 0.24, t_contact = 124 R/c, 15 s). The entries
+//! computed from the sweep are therefore `pending` with that reason; the reduction computes
+//! them as soon as the runs succeed.
+//!
+//! **Fidelities.** quick: Ψ₁ = 1, 3, 6, 10 × 2 samples (each run fails within ≈ 1–6 s);
+//! full: Ψ₁ = 0.25 … 10 (12 angles) × 100 samples. Its cost cannot be measured while the runs
+//! fail; a soft-wall impact that survives costs 15–20 s (contacts of 80–125 R/c on 4800 points),
+//! so the full sweep would be ≈ 1200 × 20 s ≈ 7 h of CPU.
+//!
+//! **Reference data:** `reference-data/fig5_02.json`.
+
+use super::ch5_common::{self as c5, E_ALPHA, NU_DISSERTATION, NU_OURS, ROUGHNESS, SOFT, SPEED};
+use crate::harness::{
+    Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+};
+use crate::scene::presets;
+
+/// The slow impact speed of Ch. 5.4, c.
+const SLOW: f64 = 0.01;
+
+/// The case.
+pub struct Case;
+
+/// Entries computed from the soft-wall sweep at |v| = 0.1 c.
+const SWEEP_ENTRIES: [&str; 3] = ["e_max", "psi1_at_e_peak", "theory_minus_data"];
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig5_02"
+    }
+
+    fn title(&self) -> &'static str {
+        "e against Psi1 on a soft wall, |v| = 0.1c, with Eq. 5.5"
+    }
+
+    fn claim(&self) -> &'static str {
+        "On a soft wall e rises with Ψ₁ = tan γ above 1, peaking near Ψ₁ = 6; Eq. 5.5 (e_α = 0.95) follows it qualitatively but lies below."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some("ch5")
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        let mut runs = c5::soft_plan(cfg);
+        let (psi, n): (Vec<f64>, u64) = match cfg.fidelity {
+            // One run of each Ch. 5.4 variant, to show in the test that it still fails the same way.
+            Fidelity::Quick => (vec![3.0], 1),
+            Fidelity::Full => (c5::FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
+        };
+        for &p in &psi {
+            for k in 0..n {
+                // Fixed v_n = 0.1 c: |v| = v_n √(1 + Ψ₁²).
+                runs.push(c5::run("vn", SOFT, p, SPEED * (1.0 + p * p).sqrt(), k, cfg));
+                let mut small = c5::run("small", SOFT, p, SPEED, k, cfg);
+                small.job =
+                    Job::impact(presets::oblique_ch5(p.atan(), SPEED, 400, 2000, SOFT, ROUGHNESS, cfg.seed * 1000 + k));
+                runs.push(small);
+                if cfg.fidelity == Fidelity::Full {
+                    runs.push(c5::run("slow", SOFT, p, SLOW, k, cfg));
+                }
+            }
+        }
+        runs
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "Ψ₁ = tan γ".into(),
+                y_label: "e".into(),
+                series: vec!["e soft".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let t = c5::tally(runs, "soft");
+        out.notes.push(c5::failure_note("soft wall, |v| = 0.1 c", &t));
+        let main = c5::sweep(runs, "soft");
+        let peak_of = |s: &c5::Sweep| c5::peak(&s.e).map(|p| p.0);
+        // Ch. 5.4: fixed v_n.
+        match c5::sweep(runs, "vn") {
+            Ok(v) => {
+                if let Some((_, y)) = c5::peak(&v.e) {
+                    out.values.insert("e_below_one_fixed_vn".into(), y);
+                }
+                let mut e = v.e;
+                e.name = "e soft fixed v_n".into();
+                out.series.push(e);
+            }
+            Err(why) => {
+                out.pending.insert("e_below_one_fixed_vn".into(), format!("fixed v_n = 0.1 c sweep: {why}"));
+            }
+        }
+        // Ch. 5.4: |v| = 0.01 c (full fidelity only: ≈ 15–20 s an impact).
+        match (c5::sweep(runs, "slow"), &main) {
+            (Ok(slow), Ok(m)) => {
+                if let (Some(a), Some(b)) = (peak_of(&slow), peak_of(m)) {
+                    out.values.insert("peak_shift_slow".into(), a - b);
+                }
+                let mut e = slow.e;
+                e.name = "e soft |v| = 0.01c".into();
+                out.series.push(e);
+            }
+            (slow, m) => {
+                let why = [
+                    slow.err().map(|w| format!("|v| = 0.01 c sweep: {w}")),
+                    m.as_ref().err().map(|w| format!("|v| = 0.1 c sweep: {w}")),
+                ];
+                let why: Vec<String> = why.into_iter().flatten().collect();
+                out.pending.insert(
+                    "peak_shift_slow".into(),
+                    format!(
+                        "{}. The |v| = 0.01 c sweep runs only at full fidelity: measured ≈ 14–20 s an impact (contacts of 100–124 R/c; \
+                         γ = 0°, 45°, 80.5°, seed 1: e = 0.80, 0.83, 0.51), 12 angles × 100 samples ≈ 5–6 h of CPU",
+                        why.join("; ")
+                    ),
+                );
+            }
+        }
+        // Ch. 5.4: 400 + 2000 points.
+        match (c5::sweep(runs, "small"), &main) {
+            (Ok(small), Ok(m)) => {
+                let diff: Vec<f64> = small
+                    .angles
+                    .iter()
+                    .filter_map(|a| m.angles.iter().find(|b| b.0 == a.0).map(|b| a.1 - b.1))
+                    .collect();
+                if !diff.is_empty() {
+                    out.values.insert("small_system_similar".into(), diff.iter().sum::<f64>() / diff.len() as f64);
+                }
+                let mut e = small.e;
+                e.name = "e soft 400+2000".into();
+                out.series.push(e);
+            }
+            (small, m) => {
+                let why = [
+                    small.err().map(|w| format!("400 + 2000 sweep: {w}")),
+                    m.as_ref().err().map(|w| format!("800 + 4000 sweep: {w}")),
+                ];
+                let why: Vec<String> = why.into_iter().flatten().collect();
+                out.pending.insert("small_system_similar".into(), why.join("; "));
+            }
+        }
+        for p in ["vn", "small", "slow"] {
+            let t = c5::tally(runs, p);
+            if t.0 + t.1 > 0 {
+                out.notes.push(c5::failure_note(&format!("Ch. 5.4 variant `{p}`"), &t));
+            }
+        }
+        let s = match main {
+            Ok(s) => s,
+            Err(why) => {
+                for k in SWEEP_ENTRIES {
+                    out.pending.insert(k.into(), why.clone());
+                }
+                out.series.extend([c5::series(runs, "soft", "e", "e soft"), c5::series(runs, "soft", "mu", "mu soft")]);
+                return Ok(out);
+            }
+        };
+        if let Some((x, y)) = c5::peak(&s.e) {
+            out.values.insert("e_max".into(), y);
+            out.values.insert("psi1_at_e_peak".into(), x);
+        }
+        let data: Vec<(f64, f64, f64)> = s.angles.clone();
+        for (nu, which) in [(NU_DISSERTATION, "dissertation's"), (NU_OURS, "our lattice's")] {
+            let curve = c5::cor_curve(&s, nu, |_, _| Some(E_ALPHA));
+            if let Some(d) = c5::mean_difference(&curve, &data) {
+                let key = if nu == NU_DISSERTATION {
+                    "theory_minus_data".to_string()
+                } else {
+                    format!("theory_minus_data_nu{nu}")
+                };
+                out.values.insert(key, d);
+                out.notes.push(format!("Eq. 5.5 (e_α = {E_ALPHA}, |x_c − x_a| = 0.55 R) with the {which} ν = {nu}: mean e_theory − e_data = {d:+.3}."));
+            }
+            out.curves.push(Curve::line(format!("Eq. 5.5, e_α = {E_ALPHA}, ν = {nu}"), curve.0, curve.1));
+        }
+        out.series.extend([s.e, s.mu, s.t_contact]);
+        Ok(out)
+    }
+}

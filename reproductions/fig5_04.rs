@@ -1,0 +1,123 @@
+//! # Fig. 5.4 — μ against Ψ₁ on a soft wall, with the Eq. 5.10 fit (Ch. 5.3)
+//!
+//! **Claim.** "Figure 5.4 shows μ has a peak around Ψ₁ = 3.0"; Eq. 5.10 with the fitting
+//! parameters ζ = 0.397 and η_tρ = 0.163 c/R "reproduces our numerical result".
+//!
+//! **Simulated.** The soft-wall sweep of Fig. 5.2 (pool `ch5`, `ch5_common::soft_plan`; scene
+//! and status in `fig5_02`'s module docs): μ = |J·t|/|J·n| with J the wall's impulse on the disk
+//! (observable `mu`).
+//!
+//! **Fit.** `fit::theory_fits::friction_eq5_10`: ζ and η_tρ of Eq. 5.10,
+//! μ = |ζ tan γ − η_tρ tan γ π (R/c) √ln(4c/(|v(0)| cos γ))|/(e + 1), with e the measured mean
+//! at each angle ("e is the cross point in Fig. 5.2"), weighted by the standard errors of the
+//! mean μ. Note (`theory_fits` docs): with the dissertation's values the bracket never changes
+//! sign for |v| = 0.1 c, so Eq. 5.10 with ζ = 0.397, η_tρ = 0.163 c/R has no peak; the curve with
+//! those values is drawn too.
+//!
+//! **Status.** Every soft-wall impact at |v| = 0.1 c blows up (see `fig5_02`): the entries are
+//! `pending` until the runs succeed.
+//!
+//! **Fidelities.** As `fig5_02` (the same runs).
+//!
+//! **Reference data:** `reference-data/fig5_04.json`.
+
+use super::ch5_common::{self as c5, SPEED};
+use crate::fit::theory_fits::friction_eq5_10;
+use crate::harness::{Curve, FitParam, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::theory::louge_tilt;
+
+/// The case.
+pub struct Case;
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig5_04"
+    }
+
+    fn title(&self) -> &'static str {
+        "mu against Psi1 on a soft wall, with the Eq. 5.10 fit"
+    }
+
+    fn claim(&self) -> &'static str {
+        "On a soft wall μ = |J·t|/|J·n| peaks near Ψ₁ = 3.0; Eq. 5.10 fits it with ζ = 0.397, η_tρ = 0.163 c/R."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some("ch5")
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        c5::soft_plan(cfg)
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "Ψ₁ = tan γ".into(),
+                y_label: "μ".into(),
+                series: vec!["mu soft".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let s = match c5::sweep(runs, "soft") {
+            Ok(s) => s,
+            Err(why) => {
+                for k in ["psi1_at_mu_peak", "zeta", "eta_t_rho"] {
+                    out.pending.insert(k.into(), why.clone());
+                }
+                out.series.push(c5::series(runs, "soft", "mu", "mu soft"));
+                return Ok(out);
+            }
+        };
+        if let Some((x, _)) = c5::peak(&s.mu) {
+            out.values.insert("psi1_at_mu_peak".into(), x);
+        }
+        let pts: Vec<(f64, f64, f64, f64)> = s
+            .angles
+            .iter()
+            .filter(|a| a.0 > 0.0)
+            .filter_map(|&(x, e, mu)| {
+                let se = s.mu.points.iter().find(|p| p.x == x)?.se?;
+                Some((x, mu, se, e))
+            })
+            .collect();
+        let (psi, mu, se, e): (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) =
+            pts.iter().fold((vec![], vec![], vec![], vec![]), |mut v, p| {
+                v.0.push(p.0);
+                v.1.push(p.1);
+                v.2.push(p.2);
+                v.3.push(p.3);
+                v
+            });
+        let curve = |zeta: f64, eta: f64| -> Vec<f64> {
+            psi.iter()
+                .zip(&e)
+                .map(|(&p, &ei)| louge_tilt::friction_eq5_10(p, SPEED, zeta, eta, ei).unwrap_or(f64::NAN))
+                .collect()
+        };
+        match friction_eq5_10(&psi, &mu, Some(&se), &e, SPEED, None) {
+            Ok(f) => {
+                let (z, h) = (&f.params[0], &f.params[1]);
+                out.fits.insert("zeta".into(), FitParam { value: z.value, stderr: z.stderr });
+                out.fits.insert("eta_t_rho".into(), FitParam { value: h.value, stderr: h.stderr });
+                out.notes.push(format!(
+                    "Eq. 5.10 fit: ζ = {:.3} ± {:.3}, η_tρ = {:.4} ± {:.4} c/R, χ²/dof = {}.",
+                    z.value,
+                    z.stderr,
+                    h.value,
+                    h.stderr,
+                    f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
+                ));
+                out.curves.push(Curve::line("Eq. 5.10 (fit)", psi.clone(), curve(z.value, h.value)));
+            }
+            Err(err) => {
+                out.pending.insert("zeta".into(), format!("Eq. 5.10 fit failed: {err}"));
+                out.pending.insert("eta_t_rho".into(), format!("Eq. 5.10 fit failed: {err}"));
+            }
+        }
+        out.curves.push(Curve::line("Eq. 5.10, ζ = 0.397, η_tρ = 0.163 c/R", psi.clone(), curve(0.397, 0.163)));
+        out.series.extend([s.mu, s.e]);
+        Ok(out)
+    }
+}

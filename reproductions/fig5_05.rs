@@ -1,0 +1,159 @@
+//! # Fig. 5.5 — e against Ψ₁ on a hard wall, k_a^(w) = 10 k_a^(d) (Ch. 5.4)
+//!
+//! **Claim.** "When we simulate the impact between a disk and a hard wall, when
+//! k_a^(w) = 10 × k_a^(d), e takes almost constant value to exceed unity abruptly around
+//! Ψ₁ = 4.5 (Fig. 5.5)." The printed caption of Fig. 5.5 says "the relation between Ψ₁ and μ";
+//! the text says e: we follow the text (discrepancy recorded in the notes).
+//!
+//! **Simulated.** Ch. 5.1's scene with the hard wall (`scene::presets::oblique_ch5`): 800-point
+//! random disk (k_a = 1, k_b = 10⁻³ k_a, bond-length units), 4000-point 8R × 2R wall at the same
+//! density with k_a^(w) = 10, k_b^(w) = 10⁻², sides and bottom fixed, δ = 0.03 R on both surfaces,
+//! a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c with v_t = |v| sin γ, v_n = |v| cos γ,
+//! Forest–Ruth, Δt = 10⁻³ R/c. The disk starts l_th + 0.005 R above the highest wall point, the
+//! contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`); μ is kept as a series
+//! (the caption's quantity).
+//!
+//! **Operational claims.** `e_max` = the largest mean e over Ψ₁ (must exceed 1);
+//! `psi1_cross_one` = the smallest Ψ₁ at which the mean e, linearly interpolated between
+//! neighbouring Ψ₁, reaches 1 ("abruptly around Ψ₁ = 4.5"); `e_spread_below_4` = max − min of
+//! the mean e over Ψ₁ < 4 ("almost constant value" before the rise).
+//!
+//! **Resolution.** e at grazing incidence scatters strongly between samples (sd 0.5–0.8 at
+//! Ψ₁ ≥ 6 for the 800-point disk: e = 0.45, 0.84, 1.48 at Ψ₁ = 6 for three seeds), so a quantity
+//! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
+//! otherwise it is `pending` with the measured standard error and the samples it would need.
+//!
+//! **Fidelities.** quick: Ψ₁ = 1, 2, 3, 4.5, 6, 8 × 4 samples (≈ 2 s an impact, ≈ 50 s);
+//! full: Ψ₁ = 0.25 … 10 (12 angles, `ch5_common::FULL_PSI1`) × 100 samples = 1200 impacts
+//! ≈ 2400 s of CPU (1.3–3.0 s an impact measured at Ψ₁ = 1 … 10).
+//!
+//! **Reference data:** `reference-data/fig5_05.json`.
+
+use super::ch5_common::{self as c5, HARD, SPEED};
+use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+
+/// Largest standard error of a mean e that a reported quantity may rest on: half the
+/// narrowest band (e_spread_below_4, 0.15) rounded down.
+const SE_MAX: f64 = 0.07;
+
+/// The case.
+pub struct Case;
+
+/// `Ok(())` if every point of `e` at an x in `xs` has a standard error ≤ [`SE_MAX`], else the
+/// reason for `pending`.
+fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
+    let worst = e
+        .points
+        .iter()
+        .filter(|p| xs.contains(&p.x))
+        .map(|p| (p.x, p.se.unwrap_or(f64::INFINITY), p.n))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    match worst {
+        Some((x, se, n)) if se > SE_MAX => {
+            let need = (n as f64 * (se / SE_MAX).powi(2)).ceil();
+            Err(format!(
+                "the standard error of the mean e at Ψ₁ = {x} is {se:.3} with {n} samples (> {SE_MAX}): about {need} samples per angle would resolve it (≈ 2 s an impact)"
+            ))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn psi1(cfg: &RunConfig) -> (Vec<f64>, u64) {
+    match cfg.fidelity {
+        Fidelity::Quick => (vec![1.0, 2.0, 3.0, 4.5, 6.0, 8.0], cfg.samples_or(4) as u64),
+        Fidelity::Full => (c5::FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
+    }
+}
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig5_05"
+    }
+
+    fn title(&self) -> &'static str {
+        "e against Psi1 on a hard wall (k_a^(w) = 10 k_a^(d))"
+    }
+
+    fn claim(&self) -> &'static str {
+        "On a hard wall (k_a^(w) = 10 k_a^(d)) e stays almost constant, then exceeds 1 abruptly around Ψ₁ = 4.5."
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        let (psi, n) = psi1(cfg);
+        psi.iter()
+            .flat_map(|&p| (0..n).map(move |k| (p, k)))
+            .map(|(p, k)| c5::run("hard", HARD, p, SPEED, k, cfg))
+            .collect()
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "Ψ₁ = tan γ".into(),
+                y_label: "e".into(),
+                series: vec!["e hard wall".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let e = c5::series(runs, "hard", "e", "e hard wall");
+        out.series.push(c5::series(runs, "hard", "mu", "mu hard wall"));
+        out.series.push(c5::series(runs, "hard", "t_contact", "t_contact hard wall"));
+        let t = c5::tally(runs, "hard");
+        if t.1 > 0 {
+            out.notes.push(c5::failure_note("hard wall", &t));
+        }
+        let m = c5::means(&e);
+        let put = |out: &mut Outcome, name: &str, value: f64, xs: &[f64], what: String| match resolved(&e, xs) {
+            Ok(()) => {
+                out.values.insert(name.into(), value);
+            }
+            Err(why) => {
+                out.pending.insert(name.into(), format!("measured {value:.3} ({what}), not resolved: {why}"));
+            }
+        };
+        if let Some((x, y)) = c5::peak(&e) {
+            put(&mut out, "e_max", y, &[x], format!("largest mean e, at Ψ₁ = {x}"));
+        }
+        let low: Vec<(f64, f64)> = m.iter().copied().filter(|p| p.0 < 4.0).collect();
+        if low.len() >= 2 {
+            let hi = low.iter().fold(f64::NEG_INFINITY, |a, p| a.max(p.1));
+            let lo = low.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
+            let xs: Vec<f64> = low.iter().map(|p| p.0).collect();
+            put(
+                &mut out,
+                "e_spread_below_4",
+                hi - lo,
+                &xs,
+                format!("max − min of the mean e over Ψ₁ < 4: {lo:.3} … {hi:.3}"),
+            );
+        }
+        let cross = m.windows(2).find(|w| w[0].1 < 1.0 && w[1].1 >= 1.0).map(|w| {
+            let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+            (x0 + (1.0 - y0) * (x1 - x0) / (y1 - y0), [x0, x1])
+        });
+        match (m.first(), cross) {
+            (Some(f), _) if f.1 >= 1.0 => {
+                put(&mut out, "psi1_cross_one", f.0, &[f.0], "the first angle already has e ≥ 1".into())
+            }
+            (_, Some((x, xs))) => {
+                put(&mut out, "psi1_cross_one", x, &xs, format!("interpolated between Ψ₁ = {} and {}", xs[0], xs[1]))
+            }
+            _ => {
+                let max = m.iter().map(|p| p.1).fold(f64::NAN, f64::max);
+                out.pending.insert(
+                    "psi1_cross_one".into(),
+                    format!("the mean e stays below 1 at every Ψ₁ run (largest mean {max:.3}): no crossing to locate"),
+                );
+            }
+        }
+        out.series.insert(0, e);
+        out.notes.push(
+            "Fig. 5.5's caption reads 'The relation between Ψ1 and μ in the case of hard wall'; the text (Ch. 5.4) \
+             describes e. The case follows the text; μ is kept as the series `mu hard wall`."
+                .into(),
+        );
+        Ok(out)
+    }
+}

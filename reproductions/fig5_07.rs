@@ -1,0 +1,98 @@
+//! # Fig. 5.7 — Eq. 5.5 with e_α measured at each angle (Ch. 5.4)
+//!
+//! **Claim.** "When we calculate e^α in Eq. (5.5) from the definition
+//! e^α = −(v(t_f)·n_α)/(v(0)·n_α), the comparison between our numerical results and Eq. (5.5)
+//! becomes as Fig. (5.7). Also in this case, the agreement seems to be fair."
+//!
+//! **Simulated.** The soft-wall sweep of Fig. 5.2 (pool `ch5`; scene and status in `fig5_02`).
+//!
+//! **Theory.** At each angle: tan α from Eqs. 5.3 (corrected) and 5.4 with the mean μ there and
+//! |x_c − x_a| = 0.55 R; e_α = −(v(t_f)·n_α)/(v(0)·n_α), n_α = cos α n − sin α t, from each run's
+//! centre-of-mass velocities before and after (`ch5_common::e_alpha`), averaged over the
+//! samples; then Eq. 5.5 via `theory::louge_tilt::cor_of_psi1` with that e_α; for ν = 0.075
+//! (dissertation) and ν = 0.25 (our lattice, fig4_03).
+//!
+//! **Operational claim.** "Fair agreement": `rms_relative_difference` = rms over the angles of
+//! (e_Eq5.5 − e_data)/e_data, with ν = 0.075.
+//!
+//! **Status.** Every soft-wall impact at |v| = 0.1 c blows up (see `fig5_02`): the entry is
+//! `pending` until the runs succeed.
+//!
+//! **Fidelities.** As `fig5_02` (the same runs).
+//!
+//! **Reference data:** `reference-data/fig5_07.json`.
+
+use super::ch5_common::{self as c5, NU_DISSERTATION, NU_OURS};
+use crate::harness::{Curve, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+
+/// The case.
+pub struct Case;
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "fig5_07"
+    }
+
+    fn title(&self) -> &'static str {
+        "e against Psi1 with Eq. 5.5 and e_alpha measured per angle"
+    }
+
+    fn claim(&self) -> &'static str {
+        "Eq. 5.5 with e_α measured at each angle agrees fairly with the simulated e(Ψ₁) on the soft wall."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some("ch5")
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        c5::soft_plan(cfg)
+    }
+
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "Ψ₁ = tan γ".into(),
+                y_label: "e".into(),
+                series: vec!["e soft".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let s = match c5::sweep(runs, "soft") {
+            Ok(s) => s,
+            Err(why) => {
+                out.pending.insert("rms_relative_difference".into(), why);
+                out.series.push(c5::series(runs, "soft", "e", "e soft"));
+                return Ok(out);
+            }
+        };
+        for nu in [NU_DISSERTATION, NU_OURS] {
+            let curve = c5::cor_curve(&s, nu, |psi, ta| c5::mean_e_alpha(runs, "soft", psi, ta));
+            let rel: Vec<f64> = curve
+                .0
+                .iter()
+                .zip(&curve.1)
+                .filter_map(|(x, t)| s.angles.iter().find(|a| a.0 == *x).map(|a| (t - a.1) / a.1))
+                .collect();
+            if !rel.is_empty() {
+                let rms = (rel.iter().map(|r| r * r).sum::<f64>() / rel.len() as f64).sqrt();
+                let key = if nu == NU_DISSERTATION {
+                    "rms_relative_difference".to_string()
+                } else {
+                    format!("rms_relative_difference_nu{nu}")
+                };
+                out.values.insert(key, rms);
+            }
+            let ea: Vec<f64> = s
+                .angles
+                .iter()
+                .filter_map(|a| c5::tan_alpha(a.2, nu).and_then(|ta| c5::mean_e_alpha(runs, "soft", a.0, ta)))
+                .collect();
+            out.notes.push(format!("ν = {nu}: measured e_α per angle {ea:.3?}."));
+            out.curves.push(Curve::line(format!("Eq. 5.5, e_α measured, ν = {nu}"), curve.0, curve.1));
+        }
+        out.series.push(s.e);
+        Ok(out)
+    }
+}
