@@ -14,5 +14,10 @@ fn main() {
         get(5, 0.03),
         get(6, 1.0) as u64,
     );
+    // The disk's lattice spacing (l_th) and start height, for reading com_y_min as a depth.
+    if let Ok(sim) = spec.build() {
+        let d = sim.body("disk").expect("named");
+        eprintln!("disk spacing (l_th) = {:.5} R, start height = {:.5} R", d.spacing, spec.bodies[0].position[1]);
+    }
     println!("{}", serde_json::to_string_pretty(&spec).expect("serialises"));
 }

@@ -18,6 +18,9 @@
 //! neighbouring Ψ₁, reaches 1 ("abruptly around Ψ₁ = 4.5"); `e_spread_below_4` = max − min of
 //! the mean e over Ψ₁ < 4 ("almost constant value" before the rise).
 //!
+//! **Contact size.** `contact_half_length_first` (no band: Ch. 5.2's 0.55 R is for the soft
+//! wall) = √(2R d) at the smallest Ψ₁, d = R − the lowest centre height (`ch5_common::contact_half_length`).
+//!
 //! **Resolution.** e at grazing incidence scatters strongly between samples (sd 0.5–0.8 at
 //! Ψ₁ ≥ 6 for the 800-point disk: e = 0.45, 0.84, 1.48 at Ψ₁ = 6 for three seeds), so a quantity
 //! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
@@ -148,6 +151,15 @@ impl Reproduction for Case {
                 );
             }
         }
+        let a = c5::half_length_series(runs, "hard", "contact half-length hard wall");
+        if let Some(p) = a.points.first() {
+            out.values.insert("contact_half_length_first".into(), p.mean);
+        }
+        out.notes.push(format!(
+            "Contact half-length √(2R(R − lowest centre height)) (Eq. 5.2's parabola; Ch. 5.2 uses |x_c − x_a| = 0.55 R): {}.",
+            a.points.iter().map(|p| format!("{:.2} R at Ψ₁ = {}", p.mean, p.x)).collect::<Vec<_>>().join(", ")
+        ));
+        out.series.push(a);
         out.series.insert(0, e);
         out.notes.push(
             "Fig. 5.5's caption reads 'The relation between Ψ1 and μ in the case of hard wall'; the text (Ch. 5.4) \
