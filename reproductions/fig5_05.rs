@@ -26,7 +26,8 @@
 //! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
 //! otherwise it is `pending` with the measured standard error and the samples it would need.
 //!
-//! **Fidelities.** quick: Ψ₁ = 1, 2, 3, 4.5, 6, 8 × 4 samples (≈ 2 s an impact, ≈ 50 s);
+//! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 8 samples and 4.5, 6, 8 × 4 samples (≈ 2.5 s an impact,
+//! ≈ 90 s of CPU);
 //! full: Ψ₁ = 0.25 … 10 (12 angles, `ch5_common::FULL_PSI1`) × 100 samples = 1200 impacts
 //! ≈ 2400 s of CPU (1.3–3.0 s an impact measured at Ψ₁ = 1 … 10).
 //!
@@ -62,10 +63,15 @@ fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
     }
 }
 
-fn psi1(cfg: &RunConfig) -> (Vec<f64>, u64) {
+/// (Ψ₁, samples) of the sweep. Quick: 8 samples below Ψ₁ = 4 (where 6 suffice for
+/// `e_spread_below_4`), 4 above (where ≈ 80 would be needed, see the module docs).
+fn psi1(cfg: &RunConfig) -> Vec<(f64, u64)> {
     match cfg.fidelity {
-        Fidelity::Quick => (vec![1.0, 2.0, 3.0, 4.5, 6.0, 8.0], cfg.samples_or(4) as u64),
-        Fidelity::Full => (c5::FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
+        Fidelity::Quick => {
+            let (low, high) = (cfg.samples_or(8) as u64, cfg.samples_or(4) as u64);
+            vec![(1.0, low), (2.0, low), (3.0, low), (4.5, high), (6.0, high), (8.0, high)]
+        }
+        Fidelity::Full => c5::FULL_PSI1.iter().map(|&p| (p, cfg.samples_or(100) as u64)).collect(),
     }
 }
 
@@ -83,9 +89,9 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        let (psi, n) = psi1(cfg);
-        psi.iter()
-            .flat_map(|&p| (0..n).map(move |k| (p, k)))
+        psi1(cfg)
+            .into_iter()
+            .flat_map(|(p, n)| (0..n).map(move |k| (p, k)))
             .map(|(p, k)| c5::run("hard", HARD, p, SPEED, k, cfg))
             .collect()
     }
