@@ -22,7 +22,7 @@
 //!
 //! **Status.** At |v(0)| = 0.1 c every soft-wall impact tried blows up: a disk surface point
 //! passes through a wall surface spring (`forces::surface`, `Fault::Penetration`) 3–50 R/c into
-//! the contact, at γ = 0°, 45°, 60°, 80° and for δ = 0.03, 0.02, 0.01 R, at |v| = 0.05 c and
+//! the contact, at γ = 0°, 45°, 60°, 80° and for δ = 0.03, 0.02, 0.01 R (δ = 0 too at γ = 45°), at |v| = 0.05 c and
 //! 0.03 c too, for the 400 + 2000 system too, and with Δt = 2.5·10⁻⁴ R/c at the same instant as
 //! with 10⁻³ R/c (so not a step-size error). Why: in the crate's bond-length reading the soft wall
 //! (k_a^(w) = 0.01 m c²/ℓ², E ≈ 1.11 k, fig4_03) has a longitudinal sound speed of ≈ 0.09 c, so the
@@ -32,9 +32,12 @@
 //! 124 R/c (≈ 20 s each). With the dissertation's E = 9.54·10³ m c²/R² (Ch. 5.1) the wall's sound
 //! speed would be ≈ 0.6 c and the impact at Mach ≈ 0.16; its e_α = 0.95 at normal incidence
 //! belongs to that regime. At |v| = 0.015 c the runs still blow up at Ψ₁ = 1, 3, 6 (23–65 R/c into
-//! the contact; Ψ₁ = 10 survives, e = 0.60). At |v| = 0.01 c (Mach ≈ 0.11 in our reading) the scene runs:
-//! γ = 0°, 45°, 80.5° (seed 1) give e = 0.80, 0.83, 0.51, μ = 0.04, 0.24, 0.30, contacts of
-//! 111, 124, 100 R/c, 14–20 s an impact, and a contact half-length √(2R(R − y_min)) = 0.55 R at
+//! the contact; Ψ₁ = 10 survives, e = 0.60). At |v| = 0.01 c (Mach ≈ 0.11 in our reading) most
+//! runs survive: Ψ₁ = 0, 1, 3, 4, 6 (seed 1) give e = 0.80, 0.83, 0.79, 0.67, 0.51 (no e > 1),
+//! μ = 0.04, 0.24, 0.20, 0.24, 0.30, contacts of 100–124 R/c, 14–20 s an impact; Ψ₁ = 2 blows up
+//! 42 R/c into the contact, at the wall surface spring (2901, 2876) that also fails at 0.015 c
+//! (seed 1: the same wall lattice), which points at a local trap of the rough wall surface rather
+//! than a global energy balance. The contact half-length √(2R(R − y_min)) is 0.55 R at
 //! γ = 0° (the dissertation's |x_c − x_a| = 0.55 R). The entries computed from the sweep are
 //! therefore `pending` with the failure; the reduction computes them as soon as the runs succeed.
 //!
