@@ -37,7 +37,9 @@
 //! μ = 0.04, 0.24, 0.20, 0.24, 0.30, contacts of 100–124 R/c, 14–20 s an impact; Ψ₁ = 2 blows up
 //! 42 R/c into the contact, at the wall surface spring (2901, 2876) that also fails at 0.015 c
 //! (seed 1: the same wall lattice), which points at a local trap of the rough wall surface rather
-//! than a global energy balance. The contact half-length √(2R(R − y_min)) is 0.55 R at
+//! than a global energy balance: with the wall smooth and the disk rough (δ_w = 0, δ_d = 0.03 R)
+//! the same Ψ₁ = 2 impact survives (e = 0.91, μ = 0.13), while at 0.1 c (γ = 45°) a smooth wall
+//! with a rough disk and a rough wall with a smooth disk both fail. The contact half-length √(2R(R − y_min)) is 0.55 R at
 //! γ = 0° (the dissertation's |x_c − x_a| = 0.55 R). The entries computed from the sweep are
 //! therefore `pending` with the failure; the reduction computes them as soon as the runs succeed.
 //!
