@@ -6,6 +6,7 @@
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
 mod ch4_common;
+mod ch5_common;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
@@ -19,6 +20,11 @@ pub mod fig4_03;
 pub mod fig4_05;
 pub mod fig4_06;
 pub mod fig4_07;
+pub mod fig5_02;
+pub mod fig5_04;
+pub mod fig5_05;
+pub mod fig5_06;
+pub mod fig5_07;
 pub mod stability_dt;
 mod wp_common;
 pub mod wp_model_a;
@@ -42,6 +48,11 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig4_05::Case,
         &fig4_06::Case,
         &fig4_07::Case,
+        &fig5_02::Case,
+        &fig5_04::Case,
+        &fig5_05::Case,
+        &fig5_06::Case,
+        &fig5_07::Case,
         &stability_dt::Case,
         &wp_model_a::Case,
         &wp_model_b::Case,

@@ -37,6 +37,11 @@ cases!(
     fig4_05,
     fig4_06,
     fig4_07,
+    fig5_02,
+    fig5_04,
+    fig5_05,
+    fig5_06,
+    fig5_07,
     stability_dt,
     wp_model_a,
     wp_model_b
