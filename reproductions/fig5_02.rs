@@ -46,8 +46,13 @@
 //! **Eq. 5.3 with both ν.** The theory curves are drawn for ν = 0.075 (dissertation) and
 //! ν = 0.25 (ours); with no μ measured they are not drawn at quick fidelity.
 //!
-//! **Fidelities.** quick: no runs (`ch5_common::SKIPPED`: the test counts a failed run as a
-//! failure; measured: Ψ₁ = 1, 3, 6, 10 × 2 samples, plus one fixed-v_n and one 400 + 2000 run at
+//! **Probe.** At quick fidelity two soft-wall impacts (Ψ₁ = 1 and 3, one lattice sample) are run
+//! so that the failure is a tested entry, `soft_runs_completing` (the fraction of soft-wall runs
+//! at 0.1 c that complete; at full fidelity over the whole sweep); the case expects failed runs
+//! and judges them itself.
+//!
+//! **Fidelities.** quick: the probe only (`ch5_common::SKIPPED`: the main sweep's failures would
+//! cost minutes; measured: Ψ₁ = 1, 3, 6, 10 × 2 samples, plus one fixed-v_n and one 400 + 2000 run at
 //! Ψ₁ = 3, all fail within ≈ 1–6 s, ≈ 17 s in all); full: Ψ₁ = 0.25 … 10
 //! (12 angles) × 100 samples for each of |v| = 0.1 c, fixed v_n = 0.1 c, 400 + 2000 points and
 //! |v| = 0.01 c. The cost of the 0.1 c sweeps cannot be measured while they fail (≈ 3 s a failed
@@ -63,6 +68,9 @@ use crate::scene::presets;
 
 /// The slow impact speed of Ch. 5.4, c.
 const SLOW: f64 = 0.01;
+
+/// Ψ₁ of the quick probe of the soft wall at 0.1 c (one lattice sample each).
+const PROBE_PSI1: [f64; 2] = [1.0, 3.0];
 
 /// The case.
 pub struct Case;
@@ -87,8 +95,17 @@ impl Reproduction for Case {
         Some("ch5")
     }
 
+    fn expects_failures(&self) -> bool {
+        // The soft-wall runs at 0.1 c blow up (module doc): whether they complete is an entry.
+        true
+    }
+
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let mut runs = c5::soft_plan(cfg);
+        if cfg.fidelity == Fidelity::Quick {
+            // A probe of the soft-wall scene, so that its failure is tested, not only described.
+            runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
+        }
         let (psi, n): (Vec<f64>, u64) = match cfg.fidelity {
             // Not run: they blow up like the main sweep (`ch5_common::SKIPPED`).
             Fidelity::Quick => (vec![], 0),
@@ -122,6 +139,28 @@ impl Reproduction for Case {
         };
         let t = c5::tally(runs, "soft");
         out.notes.push(c5::failure_note("soft wall, |v| = 0.1 c", &t));
+        // Fraction of the soft-wall impacts at 0.1 c (the sweep, or the quick probe) that complete.
+        let soft: Vec<&RunResult> =
+            runs.iter().filter(|r| r.spec.label.starts_with("soft_") || r.spec.label.starts_with("probe_")).collect();
+        if !soft.is_empty() {
+            let ok = soft.iter().filter(|r| r.result.is_ok()).count();
+            out.values.insert("soft_runs_completing".into(), ok as f64 / soft.len() as f64);
+            for r in soft.iter().filter(|r| r.result.is_err()).take(2) {
+                out.notes.push(format!(
+                    "{} failed: {}",
+                    r.spec.label,
+                    r.result.as_ref().err().cloned().unwrap_or_default()
+                ));
+            }
+        }
+        // Any other failure is a problem of the case, not a finding.
+        for r in runs.iter().filter(|r| r.result.is_err() && !soft.iter().any(|s| s.spec.label == r.spec.label)) {
+            out.notes.push(format!(
+                "run {} failed: {}",
+                r.spec.label,
+                r.result.as_ref().err().cloned().unwrap_or_default()
+            ));
+        }
         let main = c5::sweep(runs, "soft");
         let peak_of = |s: &c5::Sweep| c5::peak(&s.e).map(|p| p.0);
         // Ch. 5.4: fixed v_n.
