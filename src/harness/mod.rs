@@ -359,25 +359,32 @@ pub struct CaseResult {
 
 impl CaseResult {
     /// The case's overall verdict: `deviates` if any entry deviates without being a known
-    /// deviation, else `not-run` if any entry was not run, else `reproduced`; a case whose
-    /// only deviations are known ones reports `partly reproduced (k/n); known deviations: …`
-    /// naming them.
+    /// deviation; `reproduced` if every entry is reproduced; otherwise
+    /// `partly reproduced (k/n); known deviations: …; not run: …`, naming the entries that
+    /// are known deviations and those not run (pending).
     pub fn overall(&self) -> String {
         let unknown_dev = self.entries.iter().any(|e| e.verdict == Verdict::Deviates && e.known_deviation.is_none());
         let known_dev = self.entries.iter().any(|e| e.verdict == Verdict::Deviates && e.known_deviation.is_some());
         let not_run = self.entries.iter().any(|e| e.verdict == Verdict::NotRun);
         if unknown_dev {
             "deviates".into()
-        } else if not_run {
-            "not-run (partly)".into()
-        } else if known_dev {
-            // Say which claims miss: a case whose headline numbers deviate must not read as reproduced.
-            let dev: Vec<&str> =
-                self.entries.iter().filter(|e| e.verdict == Verdict::Deviates).map(|e| e.name.as_str()).collect();
-            let ok = self.entries.iter().filter(|e| e.verdict == Verdict::Reproduced).count();
-            format!("partly reproduced ({ok}/{}); known deviations: {}", self.entries.len(), dev.join(", "))
-        } else {
+        } else if !not_run && !known_dev {
             "reproduced".into()
+        } else {
+            // Say which claims miss or are pending: a case whose headline numbers deviate must not
+            // read as reproduced, nor one with pending entries as merely "not run".
+            let names = |v: Verdict| -> Vec<&str> {
+                self.entries.iter().filter(|e| e.verdict == v).map(|e| e.name.as_str()).collect()
+            };
+            let ok = names(Verdict::Reproduced).len();
+            let mut s = format!("partly reproduced ({ok}/{})", self.entries.len());
+            if known_dev {
+                s += &format!("; known deviations: {}", names(Verdict::Deviates).join(", "));
+            }
+            if not_run {
+                s += &format!("; not run: {}", names(Verdict::NotRun).join(", "));
+            }
+            s
         }
     }
 

@@ -34,6 +34,19 @@ pub fn tick(v: f64) -> String {
     }
 }
 
+/// A tick label on a logarithmic axis: as [`tick`] from 10⁻³ to 10⁵, else in scientific
+/// notation with at most 3 significant figures (`2.5e-10`), so that many decades stay legible.
+pub fn tick_log(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-3..1e5).contains(&a) {
+        return tick(v);
+    }
+    let s = format!("{:.2e}", v);
+    let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+    format!("{mantissa}e{exponent}")
+}
+
 /// The series the plot draws: those named in `plot.series`, or all.
 fn drawn(outcome: &Outcome) -> impl Iterator<Item = &crate::harness::Series> {
     let only = &outcome.plot.series;
@@ -123,6 +136,7 @@ where
     Y: AsRangedCoord<Value = f64>,
     Y::CoordDescType: ValueFormatter<f64>,
 {
+    let (log_x, log_y) = (outcome.plot.log_x, outcome.plot.log_y);
     let root = SVGBackend::with_string(svg, size).into_drawing_area();
     let e = |x: &dyn std::fmt::Debug| format!("{x:?}");
     root.fill(&WHITE).map_err(|x| e(&x))?;
@@ -137,8 +151,8 @@ where
         .configure_mesh()
         .x_desc(outcome.plot.x_label.as_str())
         .y_desc(outcome.plot.y_label.as_str())
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
+        .x_label_formatter(&|v| if log_x { tick_log(*v) } else { tick(*v) })
+        .y_label_formatter(&|v| if log_y { tick_log(*v) } else { tick(*v) })
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .light_line_style(WHITE.mix(0.0))
@@ -202,5 +216,13 @@ mod tests {
         assert_eq!(tick(-1e-17), "0");
         assert_eq!(tick(0.05), "0.05");
         assert_eq!(tick(123.456), "123.5");
+    }
+
+    #[test]
+    fn log_ticks_use_exponents_outside_the_readable_decades() {
+        assert_eq!(tick_log(1e-10), "1e-10");
+        assert_eq!(tick_log(2.5e-7), "2.5e-7");
+        assert_eq!(tick_log(0.05), "0.05");
+        assert_eq!(tick_log(2e6), "2e6");
     }
 }
