@@ -39,8 +39,22 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   (scene::StiffnessUnit::BondLength). Measured (fig4_03, 348-point band, 10 samples): E/k = 1.11 ± 0.03 under \
                   every protocol tried, i.e. E ≈ 390 m c²/R² in this reading; E = 9.54·10³ would need k ≈ 8.5·10³ m c²/R² \
                   (a band ~25× denser than the disk). ν = 0.25 ± 0.01 against the stated 0.075; no protocol tried \
-                  (holds, gauges, aspect, sampling) gives ν below 0.19.",
-        affects: &["fig4_03"],
+                  (holds, gauges, aspect, sampling) gives ν below 0.19. Consequences in Ch. 4–5: the disk's \
+                  wave speeds are ≈ c (shear ≈ 0.6 c), so Ch. 4's grazing impacts (v_t up to 0.6 c) approach the \
+                  shear speed, and Ch. 5's soft wall (k_a/100) has a sound speed ≈ 0.1 c, the impact speed: its \
+                  0.1 c impacts blow up by penetration (fig5_02, soft_runs_completing). The dissertation's E would \
+                  make every scene ≈ 6–7× slower relative to its material; rerunning with speeds scaled by that \
+                  ratio is the next test of this reading.",
+        affects: &["fig4_03", "fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+    },
+    Discrepancy {
+        id: "fig5_05_caption",
+        origin: "fig5_05",
+        source: "Ch. 5.4, Fig. 5.5 caption (\"The relation between Ψ1 and μ in the case of hard wall\") vs its text",
+        issue: "The caption says the figure plots μ; the text citing it says \"e takes almost constant value to \
+                exceed unity abruptly around Ψ1 = 4.5 (Fig. 5.5)\".",
+        reading: "The case follows the text (e against Ψ1 on the hard wall); μ is kept as a series in the tables.",
+        affects: &["fig5_05"],
     },
     Discrepancy {
         id: "eq1_11_sound_speed",
