@@ -201,7 +201,8 @@ pub struct Outcome {
     pub notes: Vec<String>,
     /// Quantities the case cannot compute yet, and why (a missing dependency). Their
     /// entries are `not-run` with this reason, in the report and in the tests; no other
-    /// entry may be `not-run` in a test.
+    /// entry may be `not-run` in a test. Keys are the quantity of a band entry, or the entry's
+    /// own name for a predicate claim.
     pub pending: BTreeMap<String, String>,
 }
 

@@ -104,6 +104,12 @@ pub fn evaluate(reference: &ReferenceData, outcome: &Outcome) -> Vec<EntryResult
                 }
                 Check::Claim { predicate, series } => {
                     r.check = predicate.to_string();
+                    // A claim the case cannot evaluate yet is declared pending under its entry name.
+                    if let Some(why) = outcome.pending.get(name) {
+                        r.pending = true;
+                        r.detail = format!("pending: {why}");
+                        return r;
+                    }
                     let sel = select(&outcome.series, series.as_deref());
                     match predicate.eval(&sel) {
                         Ok(Stat { value, band, holds }) => {
@@ -143,6 +149,22 @@ pub fn fmt_band(b: [Option<f64>; 2]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_claim_declared_pending_is_not_run_with_the_reason() {
+        let text = r#"{"id": "fig9_01", "title": "t", "source": "s", "entries": {"flattens": {
+            "claim": "the curve flattens", "predicate": "monotone_increasing",
+            "source": {"chapter": "c", "locator": "l", "quote": "q"}, "why": "w"}}}"#;
+        let reference = ReferenceData::parse(std::path::Path::new("fig9_01.json"), text).unwrap();
+        let mut outcome = Outcome::default();
+        outcome.pending.insert("flattens".into(), "needs 6400 points".into());
+        let r = &evaluate(&reference, &outcome)[0];
+        assert_eq!(r.verdict, Verdict::NotRun);
+        assert!(r.pending && r.detail.contains("needs 6400 points"), "{r:?}");
+        // Without the declaration the same claim is evaluated (and fails for want of series).
+        let r = &evaluate(&reference, &Outcome::default())[0];
+        assert!(!r.pending, "{r:?}");
+    }
 
     #[test]
     fn number_format() {
