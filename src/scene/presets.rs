@@ -62,66 +62,20 @@ pub fn model_a_dt(radius_over_d0: f64) -> f64 {
 /// Area-uniform sampling (Ch. 5 says "the same density"; the polar sampling of Ch. 1.3 is
 /// [`Sampling::Polar`]).
 pub fn oblique_ch4(gamma: f64, v_n: f64, n_disk: usize, n_wall: usize, roughness: f64, seed: u64) -> SceneSpec {
-    let a0 = 300.0;
     // Start the disk's lowest point one threshold length plus a margin above the rough wall.
     let lift = 1.0 + 0.12 + 5.0 * roughness;
     let law = |ka: f64| SpringLaw { ka, kb: 1e-3, eta: 0.0 };
-    SceneSpec {
-        bodies: vec![
-            BodySpec {
-                name: "disk".into(),
-                lattice: LatticeSpec::RandomDisk {
-                    n: n_disk,
-                    radius: 1.0,
-                    sampling: Sampling::Uniform,
-                    roughness,
-                    roughness_mode: Default::default(),
-                    options: Default::default(),
-                },
-                springs: SpringsSpec {
-                    nearest: law(1.0),
-                    next_nearest: None,
-                    unit: StiffnessUnit::BondLength,
-                    unit_body: None,
-                },
-                point_mass: 1.0,
-                position: [0.0, lift],
-                velocity: [v_n * gamma.tan(), -v_n],
-                omega: 0.0,
-                temperature: 0.0,
-                fixed: vec![],
-            },
-            BodySpec {
-                name: "wall".into(),
-                lattice: LatticeSpec::RandomRect { n: n_wall, width: 8.0, height: 2.0, roughness },
-                springs: SpringsSpec {
-                    nearest: law(10.0),
-                    next_nearest: None,
-                    unit: StiffnessUnit::BondLength,
-                    unit_body: Some("disk".into()),
-                },
-                point_mass: 1.0,
-                position: [0.0, 0.0],
-                velocity: [0.0, 0.0],
-                omega: 0.0,
-                temperature: 0.0,
-                fixed: vec![Side::Left, Side::Right],
-            },
-        ],
-        interactions: vec![InteractionSpec::SurfaceContact {
-            disk: "disk".into(),
-            wall: "wall".into(),
-            a0,
-            v0: a0 / 2.0,
-            l_th: None,
-        }],
-        integrator: Method::ForestRuth,
-        dt: 1e-3,
-        stop: StopRule { t_max: (lift - 1.0) / v_n + 40.0, at_separation: true, after: 0.0 },
+    let mut spec = random_disk_on_random_wall(
+        (n_disk, law(1.0)),
+        (n_wall, law(10.0)),
+        roughness,
+        vec![Side::Left, Side::Right],
         seed,
-        checks: Checks::default(),
-        dashpot: Default::default(),
-    }
+    );
+    spec.bodies[0].position = [0.0, lift];
+    spec.bodies[0].velocity = [v_n * gamma.tan(), -v_n];
+    spec.stop.t_max = (lift - 1.0) / v_n + 40.0;
+    spec
 }
 
 /// Duration of the Ch. 4.1 contact at v_n = 0.1c, R/c: t_end − t_start measured 8.9–13.0 R/c
@@ -175,67 +129,19 @@ pub fn oblique_ch5(
     roughness: f64,
     seed: u64,
 ) -> SceneSpec {
-    let a0 = 300.0;
     let (v_t, v_n) = (speed * gamma.sin(), speed * gamma.cos());
     let law = |ka: f64| SpringLaw { ka, kb: 1e-3 * ka, eta: 0.0 };
     let margin = 0.005;
     let provisional_lift = 1.0 + 0.5 + 10.0 * roughness;
-    let mut spec = SceneSpec {
-        bodies: vec![
-            BodySpec {
-                name: "disk".into(),
-                lattice: LatticeSpec::RandomDisk {
-                    n: n_disk,
-                    radius: 1.0,
-                    sampling: Sampling::Uniform,
-                    roughness,
-                    roughness_mode: Default::default(),
-                    options: Default::default(),
-                },
-                springs: SpringsSpec {
-                    nearest: law(1.0),
-                    next_nearest: None,
-                    unit: StiffnessUnit::BondLength,
-                    unit_body: None,
-                },
-                point_mass: 1.0,
-                position: [0.0, provisional_lift],
-                velocity: [v_t, -v_n],
-                omega: 0.0,
-                temperature: 0.0,
-                fixed: vec![],
-            },
-            BodySpec {
-                name: "wall".into(),
-                lattice: LatticeSpec::RandomRect { n: n_wall, width: 8.0, height: 2.0, roughness },
-                springs: SpringsSpec {
-                    nearest: law(wall_ka_ratio),
-                    next_nearest: None,
-                    unit: StiffnessUnit::BondLength,
-                    unit_body: Some("disk".into()),
-                },
-                point_mass: 1.0,
-                position: [0.0, 0.0],
-                velocity: [0.0, 0.0],
-                omega: 0.0,
-                temperature: 0.0,
-                fixed: vec![Side::Left, Side::Right, Side::Bottom],
-            },
-        ],
-        interactions: vec![InteractionSpec::SurfaceContact {
-            disk: "disk".into(),
-            wall: "wall".into(),
-            a0,
-            v0: a0 / 2.0,
-            l_th: None,
-        }],
-        integrator: Method::ForestRuth,
-        dt: 1e-3,
-        stop: StopRule { t_max: 1.0, at_separation: true, after: 0.0 },
+    let mut spec = random_disk_on_random_wall(
+        (n_disk, law(1.0)),
+        (n_wall, law(wall_ka_ratio)),
+        roughness,
+        vec![Side::Left, Side::Right, Side::Bottom],
         seed,
-        checks: Checks::default(),
-        dashpot: Default::default(),
-    };
+    );
+    spec.bodies[0].position = [0.0, provisional_lift];
+    spec.bodies[0].velocity = [v_t, -v_n];
     // The gap between the disk's lowest point and the wall's highest top point, from the built lattices.
     let (lift, gap) = match spec.build() {
         Ok(sim) => {
@@ -272,5 +178,77 @@ pub fn ch5_contact_time_estimate(v_n: f64, wall_ka_ratio: f64) -> f64 {
         12.0
     } else {
         100.0
+    }
+}
+
+/// The disk–wall pair of Ch. 4.1 and 5.1: a random disk (`disk` = points, spring law; radius R,
+/// area-uniform sampling) above a random 8R × 2R wall (`wall` = points, spring law; top at
+/// y = 0, `fixed` sides), both with roughness δ and springs in the disk's bond-length unit;
+/// surface contact a0 = 300/R, V0 = a0 m c² R/2 (Eq 1.15); Forest–Ruth at Δt = 10⁻³ R/c. The
+/// disk is at rest at the origin and `stop.t_max` is a placeholder: the callers set the start
+/// and the time limit.
+fn random_disk_on_random_wall(
+    disk: (usize, SpringLaw),
+    wall: (usize, SpringLaw),
+    roughness: f64,
+    fixed: Vec<Side>,
+    seed: u64,
+) -> SceneSpec {
+    let a0 = 300.0;
+    SceneSpec {
+        bodies: vec![
+            BodySpec {
+                name: "disk".into(),
+                lattice: LatticeSpec::RandomDisk {
+                    n: disk.0,
+                    radius: 1.0,
+                    sampling: Sampling::Uniform,
+                    roughness,
+                    roughness_mode: Default::default(),
+                    options: Default::default(),
+                },
+                springs: SpringsSpec {
+                    nearest: disk.1,
+                    next_nearest: None,
+                    unit: StiffnessUnit::BondLength,
+                    unit_body: None,
+                },
+                point_mass: 1.0,
+                position: [0.0, 0.0],
+                velocity: [0.0, 0.0],
+                omega: 0.0,
+                temperature: 0.0,
+                fixed: vec![],
+            },
+            BodySpec {
+                name: "wall".into(),
+                lattice: LatticeSpec::RandomRect { n: wall.0, width: 8.0, height: 2.0, roughness },
+                springs: SpringsSpec {
+                    nearest: wall.1,
+                    next_nearest: None,
+                    unit: StiffnessUnit::BondLength,
+                    unit_body: Some("disk".into()),
+                },
+                point_mass: 1.0,
+                position: [0.0, 0.0],
+                velocity: [0.0, 0.0],
+                omega: 0.0,
+                temperature: 0.0,
+                fixed,
+            },
+        ],
+        interactions: vec![InteractionSpec::SurfaceContact {
+            disk: "disk".into(),
+            wall: "wall".into(),
+            a0,
+            v0: a0 / 2.0,
+            l_th: None,
+        }],
+        integrator: Method::ForestRuth,
+        dt: 1e-3,
+        stop: StopRule { t_max: 1.0, at_separation: true, after: 0.0 },
+        seed,
+        checks: Checks::default(),
+        dashpot: Default::default(),
     }
 }
