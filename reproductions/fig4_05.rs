@@ -5,7 +5,7 @@
 //! decreases" (Ch. 4.3, explained in Ch. 4.4 by the larger initial kinetic energy at grazing
 //! incidence).
 //!
-//! **Simulated.** The shared Ch. 4 plan (`ch4_common`, pool `ch4`): the rough 1600-point
+//! **Simulated.** The shared Ch. 4 plan (`shared::ch4`, pool `ch4`): the rough 1600-point
 //! random disk on the rough 1600-point random wall at v_n = 0.1c, tan γ = 0.1 … 6, with the
 //! contact centred on the wall. e = −v_n'/v_n of the disk's centre of mass (Eq 1.1).
 //!
@@ -35,7 +35,7 @@
 //!
 //! **Reference data:** `reference-data/fig4_05.json`.
 
-use super::ch4_common::{self as ch4, MAIN};
+use super::shared::ch4::{self as ch4, MAIN};
 use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
 use crate::lattice::Sampling;
 use crate::scene::spec::LatticeSpec;

@@ -10,7 +10,7 @@
 //! becomes larger, there is a tendency for a graph to be flattened in the region of large
 //! cot γ".
 //!
-//! **Simulated.** The shared Ch. 4 plan (`ch4_common`, pool `ch4`: rough 1600-point disk and
+//! **Simulated.** The shared Ch. 4 plan (`shared::ch4`, pool `ch4`: rough 1600-point disk and
 //! wall, v_n = 0.1c, tan γ = 0.1 … 6) and, as this case's own runs: the same scene without
 //! roughness on either surface (`smooth`); the Fig 4.4a disk (`LatticeSpec::MixedDisk`,
 //! triangular interior, random exterior layer of 3 mean spacings, 1600 points, δ = 0.03 R)
@@ -45,14 +45,14 @@
 //! 3 × 2 each (the pooled plateau mean then has se ≈ 0.2, coarser than its band: indicative
 //! only): ≈ 50 s more; n400 only at full (its claim is pending at quick, `PENDING_SIZE_QUICK`).
 //! full: every
-//! series (n400 included) at the 14 angles of `ch4_common::tans` × 100 samples (≈ 26 min of CPU per 1600-point
+//! series (n400 included) at the 14 angles of `shared::ch4::tans` × 100 samples (≈ 26 min of CPU per 1600-point
 //! series, ≈ 7 min for 400 points).
 //! Not run (`Outcome::pending`): 6400 points, which blow up at
 //! Δt = 10⁻³ and 5·10⁻⁴ R/c (see `PENDING_6400`).
 //!
 //! **Reference data:** `reference-data/fig4_06.json`.
 
-use super::ch4_common::{self as ch4, MAIN};
+use super::shared::ch4::{self as ch4, MAIN};
 use crate::fit::theory_fits::walton_crossover_cot;
 use crate::forces::SpringLaw;
 use crate::harness::{

@@ -6,7 +6,7 @@
 //! than that of other regions"; Ch. 4.4: "Our result is consistent with their theory
 //! especially in the large and small region of cot γ".
 //!
-//! **Simulated.** The shared Ch. 4 plan (`ch4_common`, pool `ch4`): the rough 1600-point
+//! **Simulated.** The shared Ch. 4 plan (`shared::ch4`, pool `ch4`): the rough 1600-point
 //! random disk on the rough random wall, v_n = 0.1c, tan γ = 0.1 … 6; β of the contact point
 //! (Eq A.3), mean over samples per angle.
 //!
@@ -34,7 +34,7 @@
 //!
 //! **Reference data:** `reference-data/fig4_07.json`.
 
-use super::ch4_common::{self as ch4, MAIN};
+use super::shared::ch4::{self as ch4, MAIN};
 use crate::harness::{
     Curve, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
 };

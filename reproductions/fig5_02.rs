@@ -13,7 +13,7 @@
 //! k_a^(w) = k_a^(d)/100 (the disk's bond length as unit for both), sides and bottom fixed,
 //! δ = 0.03 R on both surfaces, a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c, v_t = |v| sin γ,
 //! v_n = |v| cos γ, Forest–Ruth at Δt = 10⁻³ R/c; the disk starts l_th + 0.005 R above the
-//! highest wall point, the contact centred on the wall (`ch5_common`).
+//! highest wall point, the contact centred on the wall (`shared::ch5`).
 //!
 //! **Theory.** Eq. 5.5 through Eqs. 5.3 (corrected, `theory::louge_tilt`), 5.4, 5.6, 5.7, 5.8
 //! (corrected) with the measured mean μ at each angle, e_α = 0.95, |x_c − x_a| = 0.55 R, for
@@ -51,7 +51,7 @@
 //! at 0.1 c that complete; at full fidelity over the whole sweep); the case expects failed runs
 //! and judges them itself.
 //!
-//! **Fidelities.** quick: the probe only (`ch5_common::SKIPPED`: the main sweep's failures would
+//! **Fidelities.** quick: the probe only (`shared::ch5::SKIPPED`: the main sweep's failures would
 //! cost minutes; measured: Ψ₁ = 1, 3, 6, 10 × 2 samples, plus one fixed-v_n and one 400 + 2000 run at
 //! Ψ₁ = 3, all fail within ≈ 1–6 s, ≈ 17 s in all); full: Ψ₁ = 0.25 … 10
 //! (12 angles) × 100 samples for each of |v| = 0.1 c, fixed v_n = 0.1 c, 400 + 2000 points and
@@ -60,7 +60,7 @@
 //!
 //! **Reference data:** `reference-data/fig5_02.json`.
 
-use super::ch5_common::{self as c5, E_ALPHA, NU_DISSERTATION, NU_OURS, ROUGHNESS, SOFT, SPEED};
+use super::shared::ch5::{self as c5, E_ALPHA, NU_DISSERTATION, NU_OURS, ROUGHNESS, SOFT, SPEED};
 use crate::harness::{
     Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
 };
@@ -107,7 +107,7 @@ impl Reproduction for Case {
             runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
         }
         let (psi, n): (Vec<f64>, u64) = match cfg.fidelity {
-            // Not run: they blow up like the main sweep (`ch5_common::SKIPPED`).
+            // Not run: they blow up like the main sweep (`shared::ch5::SKIPPED`).
             Fidelity::Quick => (vec![], 0),
             Fidelity::Full => (c5::FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
         };

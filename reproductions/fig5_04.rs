@@ -3,7 +3,7 @@
 //! **Claim.** "Figure 5.4 shows μ has a peak around Ψ₁ = 3.0"; Eq. 5.10 with the fitting
 //! parameters ζ = 0.397 and η_tρ = 0.163 c/R "reproduces our numerical result".
 //!
-//! **Simulated.** The soft-wall sweep of Fig. 5.2 (pool `ch5`, `ch5_common::soft_plan`; scene
+//! **Simulated.** The soft-wall sweep of Fig. 5.2 (pool `ch5`, `shared::ch5::soft_plan`; scene
 //! and status in `fig5_02`'s module docs): μ = |J·t|/|J·n| with J the wall's impulse on the disk
 //! (observable `mu`).
 //!
@@ -21,7 +21,7 @@
 //!
 //! **Reference data:** `reference-data/fig5_04.json`.
 
-use super::ch5_common::{self as c5, SPEED};
+use super::shared::ch5::{self as c5, SPEED};
 use crate::fit::theory_fits::friction_eq5_10;
 use crate::harness::{Curve, FitParam, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::theory::louge_tilt;

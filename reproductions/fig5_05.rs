@@ -19,7 +19,7 @@
 //! the mean e over Ψ₁ < 4 ("almost constant value" before the rise).
 //!
 //! **Contact size.** `contact_half_length_first` (no band: Ch. 5.2's 0.55 R is for the soft
-//! wall) = √(2R d) at the smallest Ψ₁, d = R − the lowest centre height (`ch5_common::contact_half_length`).
+//! wall) = √(2R d) at the smallest Ψ₁, d = R − the lowest centre height (`shared::ch5::contact_half_length`).
 //!
 //! **Resolution.** e at grazing incidence scatters strongly between samples (sd 0.5–0.8 at
 //! Ψ₁ ≥ 6 for the 800-point disk: e = 0.45, 0.84, 1.48 at Ψ₁ = 6 for three seeds), so a quantity
@@ -28,12 +28,12 @@
 //!
 //! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 8 samples and 4.5, 6, 8 × 4 samples (≈ 2.5 s an impact,
 //! ≈ 90 s of CPU);
-//! full: Ψ₁ = 0.25 … 10 (12 angles, `ch5_common::FULL_PSI1`) × 100 samples = 1200 impacts
+//! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples = 1200 impacts
 //! ≈ 2400 s of CPU (1.3–3.0 s an impact measured at Ψ₁ = 1 … 10).
 //!
 //! **Reference data:** `reference-data/fig5_05.json`.
 
-use super::ch5_common::{self as c5, HARD, SPEED};
+use super::shared::ch5::{self as c5, HARD, SPEED};
 use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
 
 /// Largest standard error of a mean e that a reported quantity may rest on: half the

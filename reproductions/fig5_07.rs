@@ -8,7 +8,7 @@
 //!
 //! **Theory.** At each angle: tan α from Eqs. 5.3 (corrected) and 5.4 with the mean μ there and
 //! |x_c − x_a| = 0.55 R; e_α = −(v(t_f)·n_α)/(v(0)·n_α), n_α = cos α n − sin α t, from each run's
-//! centre-of-mass velocities before and after (`ch5_common::e_alpha`), averaged over the
+//! centre-of-mass velocities before and after (`shared::ch5::e_alpha`), averaged over the
 //! samples; then Eq. 5.5 via `theory::louge_tilt::cor_of_psi1` with that e_α; for ν = 0.075
 //! (dissertation) and ν = 0.25 (our lattice, fig4_03).
 //!
@@ -22,7 +22,7 @@
 //!
 //! **Reference data:** `reference-data/fig5_07.json`.
 
-use super::ch5_common::{self as c5, NU_DISSERTATION, NU_OURS};
+use super::shared::ch5::{self as c5, NU_DISSERTATION, NU_OURS};
 use crate::harness::{Curve, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// The case.

@@ -5,8 +5,6 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
-mod ch4_common;
-mod ch5_common;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
@@ -26,9 +24,10 @@ pub mod fig5_05;
 pub mod fig5_06;
 pub mod fig5_07;
 pub mod stability_dt;
-mod wp_common;
 pub mod wp_model_a;
 pub mod wp_model_b;
+
+mod shared;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 

@@ -15,14 +15,14 @@
 //! expected there and listed in the notes. The reference is PEFRL at Δt = 2·10⁻³ √(m/κ);
 //! its own error is estimated from PEFRL's smallest grid step as err(Δt₀)·(2·10⁻³/Δt₀)⁴ and reported.
 //!
-//! Work, orders and the error floor: `reproductions/wp_common.rs`.
+//! Work, orders and the error floor: `reproductions/shared/wp.rs`.
 //!
 //! **Fidelities.** quick = full (the runs take ≈ 25 s of CPU together).
 //!
 //! **Reference data:** `reference-data/wp_model_a.json`.
 
-use super::wp_common::{error_series_name, reduce_sweep, Sweep};
-use crate::harness::{HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+use super::shared::wp::{plot, reduce_sweep, Sweep};
+use crate::harness::{HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::integrate::Method;
 use crate::scene::presets;
 use std::collections::BTreeMap;
@@ -101,21 +101,7 @@ impl Reproduction for Case {
 
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "work: force evaluations per R/c".into(),
-                y_label: "|e − e_ref|".into(),
-                log_x: true,
-                log_y: true,
-                // The energy errors stay in the tables (another quantity on the same axes).
-                series: Method::ALL
-                    .iter()
-                    .flat_map(|m| SPEEDS.iter().map(move |v| error_series_name(*m, &format!("v={v}"))))
-                    .collect(),
-                ..Default::default()
-            },
-            ..Default::default()
-        };
+        let mut out = Outcome { plot: plot(&Method::ALL, &SPEEDS), ..Default::default() };
         let find = |label: &str| runs.iter().find(|r| r.spec.label == label);
         let mut worst_dissertation: f64 = 0.0;
         for &v in &SPEEDS {

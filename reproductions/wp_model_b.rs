@@ -18,14 +18,14 @@
 //! blow up there are expected and listed in the notes. The reference is PEFRL at
 //! Δt = 2·10⁻⁴ R/c.
 //!
-//! Work, orders and the error floor: `reproductions/wp_common.rs`.
+//! Work, orders and the error floor: `reproductions/shared/wp.rs`.
 //!
 //! **Fidelities.** quick = full (≈ 8 s of CPU).
 //!
 //! **Reference data:** `reference-data/wp_model_b.json`.
 
-use super::wp_common::{error_series_name, reduce_sweep, Sweep};
-use crate::harness::{HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+use super::shared::wp::{plot, reduce_sweep, Sweep};
+use crate::harness::{HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::integrate::Method;
 use crate::modal::{ImpactRun, ModelB};
 use std::collections::BTreeMap;
@@ -98,20 +98,7 @@ impl Reproduction for Case {
 
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "work: force evaluations per R/c".into(),
-                y_label: "|e − e_ref|".into(),
-                log_x: true,
-                log_y: true,
-                series: METHODS
-                    .iter()
-                    .flat_map(|m| SPEEDS.iter().map(move |v| error_series_name(*m, &format!("v={v}"))))
-                    .collect(),
-                ..Default::default()
-            },
-            ..Default::default()
-        };
+        let mut out = Outcome { plot: plot(&METHODS, &SPEEDS), ..Default::default() };
         let find = |label: &str| runs.iter().find(|r| r.spec.label == label);
         let mut worst: f64 = 0.0;
         for &v in &SPEEDS {

@@ -15,7 +15,7 @@
 //! larger errors).
 
 use crate::fit::linear;
-use crate::harness::{Outcome, RunResult, Series};
+use crate::harness::{Outcome, PlotSpec, RunResult, Series};
 use crate::integrate::Method;
 
 /// Largest |Δe| counted as asymptotic in the order fits.
@@ -44,6 +44,23 @@ pub struct Sweep<'a> {
 /// The series names [`reduce_sweep`] draws (the e errors), for `PlotSpec::series`.
 pub fn error_series_name(m: Method, series_tag: &str) -> String {
     format!("error_e {} {series_tag}", m.name())
+}
+
+/// The work–precision chart: |Δe| against force evaluations per R/c, log–log, drawing the e
+/// errors of `methods` at the speeds `speeds` (series tags `v=<v>`); the energy errors stay in
+/// the tables (another quantity on the same axes).
+pub fn plot(methods: &[Method], speeds: &[f64]) -> PlotSpec {
+    PlotSpec {
+        x_label: "work: force evaluations per R/c".into(),
+        y_label: "|e − e_ref|".into(),
+        log_x: true,
+        log_y: true,
+        series: methods
+            .iter()
+            .flat_map(|m| speeds.iter().map(move |v| error_series_name(*m, &format!("v={v}"))))
+            .collect(),
+        ..Default::default()
+    }
 }
 
 /// Adds one sweep's series (`error_e <method> <tag>`, `energy_error <method> <tag>`), values
