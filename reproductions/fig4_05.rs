@@ -39,9 +39,9 @@
 //! 0.1c. Lowering the speed raises β by ≈ 0.2 but leaves it far below β0 = 0.56: a speed
 //! (units) factor of ≈ 1.4 would explain e, not β.
 //!
-//! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 1.1 s of CPU each: ≈ 65 s,
-//! shared with Figs 4.6 and 4.7); full: 14 angles × 100 samples (1400 impacts, ≈ 26 min of
-//! CPU) and the same again with polar sampling.
+//! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 0.43 s of CPU each with
+//! velocity Verlet (`shared::ch4`'s economy): ≈ 26 s, shared with Figs 4.6 and 4.7); full: 14
+//! angles × 100 samples (1400 impacts, ≈ 10 min of CPU) and the same again with polar sampling.
 //!
 //! **Reference data:** `reference-data/fig4_05.json`.
 
@@ -91,9 +91,9 @@ impl Reproduction for Case {
     }
 
     /// Full tier not cached: every full run (the `ch4` pool's, counted here as its first case,
-    /// and the polar sweep) at the measured ≈ 1.1 s of CPU an impact (module doc).
+    /// and the polar sweep) at the measured CPU time of an impact, `shared::ch4::IMPACT_CPU_S`.
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(1.1 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+        Some(ch4::IMPACT_CPU_S * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };

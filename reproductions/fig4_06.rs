@@ -41,15 +41,15 @@
 //! **Speed probe (session 5).** At v_n = 0.07c e meets the dissertation's 0.8 but β stays far below
 //! β0 = 0.56: a speed (units) factor explains e, not β (measurements and command in `fig4_05`).
 //!
-//! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 65 s of CPU); smooth 3 angles
+//! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 26 s of CPU); smooth 3 angles
 //! (cot γ = 0.5, 2, 3.33, 4 samples: at cot γ = 5 the smooth
 //! disk's 3–4-sample mean has se ≈ 0.2); tri0/tri30 3 × 2 each (cot γ = 0.5, 2, 3.33: at cot γ ≥ 5 a 2-sample
 //! mean has se ≈ 0.4, too coarse for a sign); d0215 4 × 3; sq01/sq03
 //! 3 × 2 each (the pooled plateau mean then has se ≈ 0.2, coarser than its band: indicative
-//! only): ≈ 50 s more; n400 only at full (its claim is pending at quick, `PENDING_SIZE_QUICK`).
+//! only): ≈ 20 s more; n400 only at full (its claim is pending at quick, `PENDING_SIZE_QUICK`).
 //! full: every
-//! series (n400 included) at the 14 angles of `shared::ch4::tans` × 100 samples (≈ 26 min of CPU per 1600-point
-//! series, ≈ 7 min for 400 points).
+//! series (n400 included) at the 14 angles of `shared::ch4::tans` × 100 samples (≈ 10 min of CPU per 1600-point
+//! series with velocity Verlet, `shared::ch4`'s economy; less for 400 points).
 //! Not run (`Outcome::pending`): 6400 points, which stop with an energy error above 1 % at
 //! Δt = 10⁻³ and 5·10⁻⁴ R/c and complete at 2.5·10⁻⁴ R/c (≈ 20 s an impact; see `PENDING_6400`).
 //!
@@ -220,9 +220,12 @@ impl Reproduction for Case {
         runs
     }
 
-    /// Full tier not cached: its own series beyond the pool: six 1600-point variants, 8400 impacts ≈ 2.3 h, and the 400-point variant ≈ 6 min (`shared::ch4` doc).
+    /// Full tier not cached: its own series beyond the pool (seven variants, 9800 impacts) at
+    /// the measured CPU time of a 1600-point impact, `shared::ch4::IMPACT_CPU_S` (an
+    /// overestimate for the 400-point variant).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(8700.0)
+        let cfg = RunConfig::new(Fidelity::Full);
+        Some(ch4::IMPACT_CPU_S * (self.runs(&cfg).len() - ch4::main_plan(&cfg).len()) as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };

@@ -5,6 +5,7 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
+pub mod economies;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;

@@ -4,22 +4,36 @@
 //!
 //! **Scene.** `scene::presets::oblique_ch4_centred`: Ch. 4.1's 1600-point random disk
 //! (k_a = 1, k_b = 10⁻³) on the 1600-point random 8R × 2R wall (k_a = 10, k_b = 10⁻³, sides
-//! fixed), a0 = 300/R, δ = 0.03 R on both surfaces, Forest–Ruth at Δt = 10⁻³ R/c, started so
+//! fixed), a0 = 300/R, δ = 0.03 R on both surfaces, velocity Verlet at Δt = 10⁻³ R/c (below), started so
 //! that the middle of the contact lies at the middle of the wall. Normal speed v_n = 0.1c,
 //! tangential speed v_t = v_n tan γ (Ch. 4.3: "γ is ranged from 5.7° to 80.5° while the normal
 //! component of velocity is fixed as 0.1c": tan γ = 0.1 … 6, v_t = 0.01 … 0.6c, cot γ = 10 …
 //! 1/6). Sample s of base seed b has scene seed 1000 b + s: the disk's and wall's lattices and
 //! roughness differ by sample, and the same samples are used at every angle.
 //!
-//! **Cost.** One 1600 + 1600-point impact takes ≈ 1.0 s of CPU (≈ 12 000 Forest–Ruth steps).
-//! The three quick cases together (108 impacts: this plan's 60, fig4_06's 48) took 110 s of CPU
-//! (user time of `restitution run fig4_05 fig4_06 fig4_07 --quick --threads 1 --no-cache`);
-//! the harness's sum of per-run wall times was 165 s on the shared machine (load ≈ 6 on 2
-//! cores). Full fidelity: this plan 1400 impacts (≈ 24 min of CPU), fig4_05's polar sweep the
-//! same again, fig4_06's six 1600-point variants 8400 impacts (≈ 2.3 h) and its 400-point
-//! variant 1400 impacts (≈ 6 min): ≈ 3.2 h of CPU in all, ≈ 1.6 h on two free cores.
+//! **Integrator (issue 9's economy, session 6).** Velocity Verlet at Δt = 10⁻³ R/c
+//! ([`METHOD`], [`DT`]) instead of Ch. 4.1's 4th-order symplectic Forest–Ruth at the same step:
+//! one force evaluation a step instead of three, ≈ 2.8× less CPU (`restitution bench`,
+//! random_1600_disk_wall: 9.1 against 25.8 ns a point-step). Over the quick tier's 108
+//! impacts, paired by scene with the Forest–Ruth runs: Δe = −0.004 ± 0.004, Δβ = −0.003 ±
+//! 0.016 (mean ± se; per-impact sd 0.043 and 0.17, the per-impact sensitivity of
+//! `wp_oblique`), largest relative energy error 7·10⁻⁴ against Forest–Ruth's 2.3·10⁻³ (the
+//! force jump at Eq 1.16's threshold costs energy at every crossing, and Forest–Ruth's
+//! negative sub-step makes more crossings); every verdict of Figs 4.5–4.7 unchanged.
+//! Rejected: velocity Verlet at 3·10⁻³ R/c (≈ 8.5× cheaper; paired Δe = 0.001 ± 0.004, Δβ =
+//! 0.009 ± 0.010) and at 2·10⁻³: their energy errors at grazing incidence push fig4_05's
+//! `e_error_from_energy` to 0.013 and 0.018, outside its band of 0.01 (Forest–Ruth 0.002,
+//! velocity Verlet at 10⁻³ 0.0023). `reproductions/economies.rs` lists this.
+//!
+//! **Cost.** One 1600 + 1600-point impact takes ≈ 0.4 s of CPU (≈ 12 000 velocity-Verlet
+//! steps). The three quick cases together (108 impacts: this plan's 60, fig4_06's 48) took
+//! 46 s of summed run time (`restitution run fig4_05 fig4_06 fig4_07 --quick --threads 2`,
+//! 24 s elapsed). Full fidelity: this plan 1400 impacts, fig4_05's polar sweep the same again,
+//! fig4_06's six 1600-point variants 8400 impacts and its 400-point variant 1400 impacts:
+//! ≈ 12 600 impacts, ≈ 1.3 h of CPU at 0.4 s, ≈ 40 min on two free cores.
 
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
+use crate::integrate::Method;
 use crate::scene::presets;
 use crate::scene::spec::{build_lattice, SceneSpec};
 use std::collections::BTreeMap;
@@ -60,9 +74,21 @@ pub fn seed(cfg: &RunConfig, s: u64) -> u64 {
     cfg.seed.wrapping_mul(1000).wrapping_add(s)
 }
 
-/// The Ch. 4 scene at tan γ = `tan` with `points` points in disk and wall, roughness `delta`.
+/// The integrator of the plan's impacts: velocity Verlet (issue 9's economy, see the module doc).
+pub const METHOD: Method = Method::VelocityVerlet;
+/// CPU seconds of one 1600 + 1600-point impact with [`METHOD`] at [`DT`] (the quick tier's
+/// 108 impacts, session 6: 46 s of summed run time); the cases' full-cost estimates use it.
+pub const IMPACT_CPU_S: f64 = 0.43;
+/// The time step of the plan's impacts, R/c (the dissertation's, Ch. 4.1: "Δt ≃ 10⁻³ R/c").
+pub const DT: f64 = 1e-3;
+
+/// The Ch. 4 scene at tan γ = `tan` with `points` points in disk and wall, roughness `delta`,
+/// integrated with [`METHOD`] at [`DT`].
 pub fn scene(tan: f64, points: usize, delta: f64, seed: u64) -> SceneSpec {
-    presets::oblique_ch4_centred(tan.atan(), V_N, points, points, delta, seed)
+    let mut s = presets::oblique_ch4_centred(tan.atan(), V_N, points, points, delta, seed);
+    s.integrator = METHOD;
+    s.dt = DT;
+    s
 }
 
 /// A run of `scene` labelled `{prefix}_t{tan}_s{s}`, with coordinates tan, cot, sample and

@@ -18,6 +18,7 @@
 
 pub mod cache;
 pub mod discrepancy;
+pub mod economy;
 pub mod jobs;
 pub mod predicate;
 pub mod reference;

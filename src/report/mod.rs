@@ -136,6 +136,31 @@ fn budget_section(w: &mut String, b: &Budget) {
     );
 }
 
+fn economies_section(w: &mut String) {
+    let _ = writeln!(
+        w,
+        "## Economies\n\nWhere a case models less than the dissertation's full model, what that saves and what it \
+         was measured to change (`reproductions/economies.rs`).\n"
+    );
+    let _ = writeln!(w, "| economy: what is modelled | cases | instead of | saves | change in the answer | measured by | status |");
+    let _ = writeln!(w, "|---|---|---|---|---|---|---|");
+    for e in crate::reproductions::economies::ECONOMIES {
+        let _ = writeln!(
+            w,
+            "| **{}**: {} | {} | {} | {} | {} | {} | {} |",
+            e.id,
+            cell(e.instead),
+            e.cases.join(", "),
+            cell(e.of),
+            cell(e.saves),
+            cell(e.change),
+            cell(e.evidence),
+            e.status
+        );
+    }
+    let _ = writeln!(w);
+}
+
 /// Writes the report to `out` and the figures to `figures/` beside it; returns the number
 /// of figures written. `results` are in the order of `cases`.
 pub fn write(
@@ -188,6 +213,7 @@ pub fn write(
     if !budget.quick.is_empty() {
         budget_section(w, budget);
     }
+    economies_section(w);
     let mut figures = 0;
     for ((case, refdata), res) in cases.iter().zip(results) {
         let _ = writeln!(w, "## {}\n\n### {} — {}\n", case.id(), refdata.source, case.title());

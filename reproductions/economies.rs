@@ -1,0 +1,103 @@
+//! The economies the cases use or have measured (issue 9: "model no more than a scene needs").
+//! REPORT.md prints this list; each entry names the measurement behind its figures.
+
+use crate::harness::economy::{Economy, EconomyStatus::*};
+
+/// Every measured economy.
+pub const ECONOMIES: &[Economy] = &[
+    Economy {
+        id: "ch4_velocity_verlet",
+        cases: &["fig4_05", "fig4_06", "fig4_07"],
+        instead: "velocity Verlet at Δt = 10⁻³ R/c (`shared::ch4::{METHOD, DT}`)",
+        of: "Forest–Ruth (4th-order symplectic) at Δt = 10⁻³ R/c, Ch. 4.1's integrator and step",
+        saves: "≈ 2.8× CPU (`restitution bench`, random_1600_disk_wall: 9.1 against 25.8 ns a point-step); the \
+                quick tier's 108 Ch. 4 impacts take 46 s of summed run time",
+        change: "paired by scene over the quick tier's 108 impacts: Δe = −0.004 ± 0.004, Δβ = −0.003 ± 0.016 \
+                 (mean ± se); largest energy error 7·10⁻⁴ against Forest–Ruth's 2.3·10⁻³; every verdict of \
+                 fig4_05–07 unchanged (bands ±0.05 in e, ±0.1 in β0, ±0.03 in μ0). Single impacts differ by \
+                 sd 0.043 in e and 0.17 in β: one impact is not converged in Δt by any method (wp_oblique)",
+        evidence: "`restitution run fig4_05 fig4_06 fig4_07 --quick` before and after, runs paired by label \
+                   (session 6)",
+        status: Adopted,
+    },
+    Economy {
+        id: "ch4_velocity_verlet_3e-3",
+        cases: &["fig4_05", "fig4_06", "fig4_07"],
+        instead: "velocity Verlet at Δt = 3·10⁻³ R/c (and 2·10⁻³)",
+        of: "Forest–Ruth at Δt = 10⁻³ R/c",
+        saves: "≈ 8.5× CPU at 3·10⁻³ (the 108 quick impacts: 17 s of summed run time), ≈ 4× at 2·10⁻³",
+        change: "paired over the 108 impacts at 3·10⁻³: Δe = 0.001 ± 0.004, Δβ = 0.009 ± 0.010, but the energy \
+                 errors at grazing incidence put fig4_05's `e_error_from_energy` at 0.013 (0.018 at 2·10⁻³), \
+                 outside its band of 0.01 (Forest–Ruth: 0.002); at 2·10⁻³ μ0 also fell to 0.133, outside \
+                 [0.15, 0.21] (quick's 6 samples: the fit moves by ≈ 0.02 under any change of step)",
+        evidence: "`restitution run fig4_05 fig4_06 fig4_07 --quick` with `shared::ch4::DT` = 3·10⁻³, 2·10⁻³ \
+                   (session 6); 12-seed pairs at cot γ = 4, 2: `CH4_SCAN_SAMPLES=1 cargo run --release --example \
+                   ch4_speed_scan -- 0.1 12 0.25,0.5 3e-3 vv`",
+        status: Rejected,
+    },
+    Economy {
+        id: "static_disk_on_wall",
+        cases: &["fig6_01", "fig6_02"],
+        instead: "the static equilibrium by Newton's method (faer sparse Cholesky, `Job::DiskOnWall`)",
+        of: "damped dynamics until the disk is at rest",
+        saves: "≈ 120× CPU at 100 R/c of damped dynamics (4.7 s against 0.04 s), and the damped run never comes \
+                to rest: ξ swings ±1–2 % up to 2000 R/c",
+        change: "the damped run's late time-mean ξ is within 0.012 (quick: outside the band 0.01 of entry \
+                 `damped_late_mean_error`, a known deviation, since the damped run is not at rest) and 4·10⁻⁴ \
+                 (full) of Newton's, relative",
+        evidence: "fig6_01 (`restitution run fig6_01 --quick`), its value `cost_ratio` and its plot of error \
+                   against CPU time",
+        status: Adopted,
+    },
+    Economy {
+        id: "static_band",
+        cases: &["fig4_03"],
+        instead: "E and ν of the stretched band from its static equilibrium (`statics::solve`)",
+        of: "stretching the band dynamically and waiting for it to settle",
+        saves: "3 Newton iterations against ≈ 2.2·10⁵ damped steps (entries `newton_iterations`, `damped_steps`)",
+        change: "|ΔE/E| and |Δν| below 10⁻⁶ (entries `newton_matches_damped_young`, `…_poisson`, band 10⁻⁶)",
+        evidence: "fig4_03 (`restitution run fig4_03 --quick`): the damped relaxation is still run on one sample \
+                   (quick) or every sample (full) as the check",
+        status: Adopted,
+    },
+    Economy {
+        id: "model_a_velocity_verlet",
+        cases: &["fig2_02", "fig2_05"],
+        instead: "velocity Verlet near its stability limit (Δt ≈ 0.5–0.7 √(m/κ))",
+        of: "RK4 at Δt = 1.6·10⁻³ √(m/κ) and Forest–Ruth at 5·10⁻³ √(m/κ) (Ch. 2.1.3)",
+        saves: "≈ 270× the force evaluations of Forest–Ruth at 5·10⁻³ √(m/κ) for |Δe| ≤ 10⁻⁴ (22 evaluations per \
+                R/c at 0.1c against 6000)",
+        change: "|Δe| ≤ 10⁻⁴ against a converged reference (wp_model_a); fig2_02's and fig2_05's bands are ≥ 10⁻²",
+        evidence: "`restitution run wp_model_a --quick` (work–precision table in its module doc). Not adopted: \
+                   fig2_02's and fig2_05's entries (neighbour changes, contact time) have not been rerun with it",
+        status: Measured,
+    },
+    Economy {
+        id: "boundary_only_wall",
+        cases: &["fig2_02"],
+        instead: "the potential wall acting on the disk's boundary points only (`WallPoints::Boundary`)",
+        of: "the wall acting on every point (Ch. 2.1.3 (i))",
+        saves: "4 % of one model-A impact's CPU (8.03 s against 8.37 s, R = 20 d0, 0.01c): the wall's force is \
+                cheap beside the springs'",
+        change: "|Δe| = 5·10⁻¹³ (entry `boundary_only_wall_no_visible_difference`, band ≤ 5·10⁻³)",
+        evidence: "fig2_02's runs `A_R20_v0.01_th1_fr` and `…_bnd` (results/fig2_02/quick)",
+        status: Measured,
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_list_is_valid() {
+        crate::harness::economy::validate(super::ECONOMIES).unwrap();
+    }
+
+    #[test]
+    fn cases_exist() {
+        for e in super::ECONOMIES {
+            for c in e.cases {
+                assert!(super::super::find(c).is_ok(), "economy {}: no case {c}", e.id);
+            }
+        }
+    }
+}
