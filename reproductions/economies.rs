@@ -36,6 +36,22 @@ pub const ECONOMIES: &[Economy] = &[
         status: Rejected,
     },
     Economy {
+        id: "ch5_velocity_verlet",
+        cases: &["fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+        instead: "velocity Verlet at Δt = 10⁻³ R/c (`shared::ch5::METHOD`)",
+        of: "Forest–Ruth at Δt = 10⁻³ R/c, Ch. 5.1's scheme",
+        saves: "≈ 3× CPU: fig5_05's 36 quick impacts 29 s of run time (Forest–Ruth: 190 s on a loaded machine); one \
+                soft-wall impact at 0.01c 4.5 s against 13.6 s",
+        change: "paired by scene over fig5_05's 36 quick impacts: Δe = −0.002 ± 0.002 (per-impact sd 0.010), \
+                 largest energy error 4.7·10⁻⁴ against 5.8·10⁻⁴; `e_spread_below_4` 0.119 against 0.11 (band \
+                 0.15). The soft-wall failures are the same: the 0.01c probe (Ψ₁ = 3, seed 1000) stops with both \
+                 methods at t = 105.2 R/c, disk point 63 through the same wall spring",
+        evidence: "`restitution run fig5_05 --quick` before and after, runs paired by label; `restitution scene` \
+                   on `cargo run --release --example ch5_scene -- 71.57 0.01 800 4000 0.01 0.03 1000` with \
+                   each integrator (session 6)",
+        status: Adopted,
+    },
+    Economy {
         id: "static_disk_on_wall",
         cases: &["fig6_01", "fig6_02"],
         instead: "the static equilibrium by Newton's method (faer sparse Cholesky, `Job::DiskOnWall`)",

@@ -12,7 +12,8 @@
 //! crate's bond-length reading) on a 4000-point 8R × 2R random wall at the same density with
 //! k_a^(w) = k_a^(d)/100 (the disk's bond length as unit for both), sides and bottom fixed,
 //! δ = 0.03 R on both surfaces, a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c, v_t = |v| sin γ,
-//! v_n = |v| cos γ, Forest–Ruth at Δt = 10⁻³ R/c; the disk starts l_th + 0.005 R above the
+//! v_n = |v| cos γ, velocity Verlet at Δt = 10⁻³ R/c (`shared::ch5::METHOD`, the economy measured in
+//! fig5_05; the probes fail with Forest–Ruth as with it); the disk starts l_th + 0.005 R above the
 //! highest wall point, the contact centred on the wall (`shared::ch5`).
 //!
 //! **Theory.** Eq. 5.5 through Eqs. 5.3 (corrected, `theory::louge_tilt`), 5.4, 5.6, 5.7, 5.8
@@ -56,15 +57,17 @@
 //! Ψ₁ = 3, all fail within ≈ 1–6 s, ≈ 17 s in all); full: Ψ₁ = 0.25 … 10
 //! (12 angles) × 100 samples for each of |v| = 0.1 c, fixed v_n = 0.1 c, 400 + 2000 points and
 //! |v| = 0.01 c. The cost of the 0.1 c sweeps cannot be measured while they fail (≈ 3 s a failed
-//! run: ≈ 1 h for the three); the 0.01 c sweep costs ≈ 1200 × 17 s ≈ 5.7 h of CPU.
+//! run: ≈ 1 h for the three with Forest–Ruth); the 0.01 c sweep ≈ 1200 × 17 s ≈ 5.7 h of CPU with
+//! Forest–Ruth. Velocity Verlet takes a third of that (one 0.01 c impact, Ψ₁ = 3, seed 1000: 4.5 s
+//! against 13.6 s; both stop at t = 105.2 R/c as disk point 63 passes the same wall spring): ≈ 2.2 h
+//! for all four sweeps.
 //!
 //! **Reference data:** `reference-data/fig5_02.json`.
 
-use super::shared::ch5::{self as c5, E_ALPHA, NU_DISSERTATION, NU_OURS, ROUGHNESS, SOFT, SPEED};
+use super::shared::ch5::{self as c5, E_ALPHA, NU_DISSERTATION, NU_OURS, SOFT, SPEED};
 use crate::harness::{
     Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
 };
-use crate::scene::presets;
 
 /// The slow impact speed of Ch. 5.4, c.
 const SLOW: f64 = 0.01;
@@ -116,8 +119,7 @@ impl Reproduction for Case {
                 // Fixed v_n = 0.1 c: |v| = v_n √(1 + Ψ₁²).
                 runs.push(c5::run("vn", SOFT, p, SPEED * (1.0 + p * p).sqrt(), k, cfg));
                 let mut small = c5::run("small", SOFT, p, SPEED, k, cfg);
-                small.job =
-                    Job::impact(presets::oblique_ch5(p.atan(), SPEED, 400, 2000, SOFT, ROUGHNESS, cfg.seed * 1000 + k));
+                small.job = Job::impact(c5::scene(p, SPEED, (400, 2000), SOFT, cfg.seed * 1000 + k));
                 runs.push(small);
                 if cfg.fidelity == Fidelity::Full {
                     runs.push(c5::run("slow", SOFT, p, SLOW, k, cfg));
@@ -127,9 +129,11 @@ impl Reproduction for Case {
         runs
     }
 
-    /// Full tier not cached: the `ch5` pool is counted here: ≈ 1 h for the three 0.1c sweeps (failing runs) and ≈ 1200 × 17 s for the 0.01c sweep (module doc).
+    /// Full tier not cached: the `ch5` pool is counted here: ≈ 1 h for the three 0.1c sweeps
+    /// (failing runs) and ≈ 1200 × 17 s for the 0.01c sweep with Forest–Ruth, a third of that with
+    /// velocity Verlet (module doc).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(24100.0)
+        Some((3600.0 + 1200.0 * 17.0) / 3.0)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = Outcome {

@@ -9,7 +9,8 @@
 //! random disk (k_a = 1, k_b = 10⁻³ k_a, bond-length units), 4000-point 8R × 2R wall at the same
 //! density with k_a^(w) = 10, k_b^(w) = 10⁻², sides and bottom fixed, δ = 0.03 R on both surfaces,
 //! a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c with v_t = |v| sin γ, v_n = |v| cos γ,
-//! Forest–Ruth, Δt = 10⁻³ R/c. The disk starts l_th + 0.005 R above the highest wall point, the
+//! velocity Verlet at Δt = 10⁻³ R/c (`shared::ch5::METHOD`; the dissertation's 4th-order
+//! symplectic scheme, Forest–Ruth, gives the same e: below). The disk starts l_th + 0.005 R above the highest wall point, the
 //! contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`); μ is kept as a series
 //! (the caption's quantity).
 //!
@@ -26,10 +27,17 @@
 //! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
 //! otherwise it is `pending` with the measured standard error and the samples it would need.
 //!
-//! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 8 samples and 4.5, 6, 8 × 4 samples (≈ 2.5 s an impact,
-//! ≈ 90 s of CPU);
+//! **Integrator (economy, session 6).** Velocity Verlet instead of Forest–Ruth at the same step,
+//! one force evaluation a step instead of three. Over the quick tier's 36 impacts, paired by scene:
+//! Δe = −0.002 ± 0.002 (mean ± se, per-impact sd 0.010), largest relative energy error 4.7·10⁻⁴
+//! against Forest–Ruth's 5.8·10⁻⁴; run time 29 s against 190 s (the latter summed on a loaded
+//! machine); `e_spread_below_4` 0.119 against 0.11, the pending `e_max` and `psi1_cross_one` still
+//! pending.
+//!
+//! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 8 samples and 4.5, 6, 8 × 4 samples (≈ 0.8 s an impact,
+//! ≈ 30 s of CPU);
 //! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples = 1200 impacts
-//! ≈ 2400 s of CPU (1.3–3.0 s an impact measured at Ψ₁ = 1 … 10).
+//! ≈ 1000 s of CPU (0.8 s an impact, quick's mean).
 //!
 //! **Reference data:** `reference-data/fig5_05.json`.
 
@@ -56,7 +64,7 @@ fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
         Some((x, se, n)) if se > SE_MAX => {
             let need = (n as f64 * (se / SE_MAX).powi(2)).ceil();
             Err(format!(
-                "the standard error of the mean e at Ψ₁ = {x} is {se:.3} with {n} samples (> {SE_MAX}): about {need} samples per angle would resolve it (≈ 2 s an impact)"
+                "the standard error of the mean e at Ψ₁ = {x} is {se:.3} with {n} samples (> {SE_MAX}): about {need} samples per angle would resolve it (≈ 0.8 s an impact)"
             ))
         }
         _ => Ok(()),
@@ -96,10 +104,10 @@ impl Reproduction for Case {
             .collect()
     }
 
-    /// Full tier not cached: every full run at ≈ 2 s of CPU, the middle of the 1.3–3.0 s an
-    /// impact measured at Ψ₁ = 1 … 10 (module doc).
+    /// Full tier not cached: every full run at the quick tier's mean ≈ 0.8 s of CPU an impact
+    /// (module doc).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(2.0 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+        Some(0.8 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = Outcome {

@@ -5,6 +5,7 @@
 //! Labels name the job exactly (`soft_p6_s0`), so the cases of pool `ch5` share their runs.
 
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
+use crate::integrate::Method;
 use crate::scene::presets;
 use std::collections::BTreeMap;
 
@@ -19,14 +20,25 @@ pub const HARD: f64 = 10.0;
 /// Points of the disk and the wall (Ch. 5.1).
 pub const POINTS: (usize, usize) = (800, 4000);
 
+/// The integrator: velocity Verlet at the preset's Δt = 10⁻³ R/c, instead of the dissertation's
+/// 4th-order symplectic scheme (the economy of `shared::ch4`, measured for Ch. 5 in the module doc).
+pub const METHOD: Method = Method::VelocityVerlet;
+
 /// Ψ₁ values of the full sweep (the dissertation's are not in the text; Fig. 5.2 needs the
 /// peak near 6 and the Eq. 5.10 fit the large angles).
 pub const FULL_PSI1: [f64; 12] = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0];
 
+/// The Ch. 5.1 scene at Ψ₁ = tan γ with `points` (disk, wall) on a wall `wall` (k_a^(w)/k_a^(d)),
+/// integrated with [`METHOD`].
+pub fn scene(psi1: f64, speed: f64, points: (usize, usize), wall: f64, seed: u64) -> crate::scene::spec::SceneSpec {
+    let mut scene = presets::oblique_ch5(psi1.atan(), speed, points.0, points.1, wall, ROUGHNESS, seed);
+    scene.integrator = METHOD;
+    scene
+}
+
 /// One impact at Ψ₁ = tan γ on a wall `wall` (k_a^(w)/k_a^(d)), at speed `speed`.
 pub fn run(prefix: &str, wall: f64, psi1: f64, speed: f64, sample: u64, cfg: &RunConfig) -> RunSpec {
-    let seed = cfg.seed * 1000 + sample;
-    let scene = presets::oblique_ch5(psi1.atan(), speed, POINTS.0, POINTS.1, wall, ROUGHNESS, seed);
+    let scene = scene(psi1, speed, POINTS, wall, cfg.seed * 1000 + sample);
     let coords = BTreeMap::from([
         ("psi1".into(), psi1),
         ("sample".into(), sample as f64),
