@@ -24,16 +24,19 @@
 //! The order entries keep the methods' orders as their bands: where the discontinuity wins,
 //! they deviate, and that is the finding.
 //!
-//! **Measured (quick, 400 + 400 points).** The dissertation's step: |Δe| = 1.1·10⁻⁶ (30°),
-//! 3.4·10⁻⁴ (70°); |Δβ| = 1.8·10⁻⁵, 3.3·10⁻⁵. Apparent orders (30°/70°): Forest–Ruth
-//! 0.32/0.09, PEFRL 0.83/0.98, RK4 1.16/0.60, velocity Verlet 1.49/1.71: errors scatter between
-//! 10⁻⁷ and 10⁻³ instead of falling as Δt^p, and the symplectic methods' energy errors fall
-//! only slowly (Forest–Ruth at 70°: 2.3·10⁻⁴ at 10⁻² R/c, 1.6·10⁻⁶ at 3.2·10⁻⁴). At 400
-//! points a0 l_th ≈ 26, so the threshold jump (∝ e^{−a0 l_th}) is negligible and the valley
-//! switches dominate. **Which method:** on this scene a higher order buys nothing; the cheapest
-//! to |Δe| ≤ 10⁻⁴ on the grid was velocity Verlet at 30° (147 force evaluations per R/c, against
-//! Forest–Ruth's 300) and Forest–Ruth at 70° (440, velocity Verlet 464), and nothing reaches 10⁻⁸.
-//! For the statistics of Figs 4.5–4.7 (sample spread ≈ 0.05) any stable step is converged.
+//! **Measured (quick, 400 + 400 points, Δt = 10⁻³ … 10⁻² R/c, reference PEFRL at 2·10⁻⁴).**
+//! The dissertation's step: |Δe| = 1.1·10⁻⁶ (30°), 3.5·10⁻⁴ (70°); |Δβ| = 1.7·10⁻⁵, 3.0·10⁻⁵.
+//! Apparent orders (30°/70°): Forest–Ruth 1.03/−0.06, PEFRL 0.82/1.31, RK4 1.64/1.77, velocity
+//! Verlet 2.17/2.05 (session 5's grid, down to 3.2·10⁻⁴ R/c with the reference at 10⁻⁴: 0.32/0.09,
+//! 0.83/0.98, 1.16/0.60, 1.49/1.71): errors scatter between 10⁻⁷ and 10⁻³ instead of falling as
+//! Δt^p, and the symplectic methods' energy errors fall only slowly (Forest–Ruth at 70°: 2.3·10⁻⁴
+//! at 10⁻² R/c, 1.6·10⁻⁶ at 3.2·10⁻⁴). At 400 points a0 l_th ≈ 26, so the threshold jump
+//! (∝ e^{−a0 l_th}) is negligible and the valley switches dominate. **Which method:** on this
+//! scene a higher order buys nothing; the cheapest to |Δe| ≤ 10⁻⁴ on session 5's grid was
+//! velocity Verlet at 30° (147 force evaluations per R/c, against Forest–Ruth's 300) and
+//! Forest–Ruth at 70° (440, velocity Verlet 464), and nothing reaches 10⁻⁸. For the statistics of
+//! Figs 4.5–4.7 (sample spread ≈ 0.05) any stable step is converged: the Ch. 4 pool now runs
+//! velocity Verlet at 10⁻³ R/c (`shared::ch4`, `reproductions/economies.rs`).
 //!
 //! **At the dissertation's 1600 + 1600 points (session 5 probes, `restitution preset oblique`, seed
 //! 1).** Single impacts are far from converged: e = 0.6510 (Forest–Ruth 10⁻³ R/c) against 0.6762
@@ -45,13 +48,16 @@
 //! the dissertation's 10⁻³. Velocity Verlet at 3·10⁻³ R/c (stable, energy error ≈ 10⁻⁴, ≈ 6× less
 //! CPU than Forest–Ruth at 10⁻³) gives over cot γ = 6.7 … 2.5 (12 samples each) e = 0.712, 0.705,
 //! 0.699, 0.677, 0.679 against Forest–Ruth's 0.709, 0.702, 0.697, 0.680, 0.672, and β within its
-//! standard error (≈ 0.2): a candidate economy for the Ch. 4 full tier (≈ 3.3 h → ≈ 35 min), not
-//! yet adopted (β's agreement needs paired samples to be shown to better than its spread).
+//! standard error (≈ 0.2). Session 6 paired the pool's 108 quick impacts: 3·10⁻³ R/c is rejected
+//! (its energy errors at grazing incidence break fig4_05's `e_error_from_energy` band), velocity
+//! Verlet at 10⁻³ R/c is adopted (`reproductions/economies.rs`).
 //!
 //! Work, orders and the error floor: `reproductions/shared/wp.rs`.
 //!
-//! **Fidelities.** quick: 400 + 400 points (≈ 30 s of CPU); full: the dissertation's
-//! 1600 + 1600 points (364 s of run time measured, on a loaded machine).
+//! **Fidelities.** quick: 400 + 400 points, Δt = 10⁻³ … 10⁻² R/c and the reference at 2·10⁻⁴
+//! (≈ 45 s of run time; the steps below 10⁻³ were 62 % of session 5's 175 s); full: the
+//! dissertation's 1600 + 1600 points, Δt = 3.2·10⁻⁴ … 10⁻² R/c, reference at 10⁻⁴ (364 s of run
+//! time measured, on a loaded machine).
 //!
 //! **Measured (full).** Every method's |Δe| lies between 10⁻³ and 8·10⁻² at every step of the
 //! grid (apparent orders −0.5 … 0.2), |Δβ| up to 0.1, while the energy errors still fall from
@@ -75,6 +81,9 @@ const GAMMAS: [f64; 2] = [30.0, 70.0];
 const V_N: f64 = 0.1;
 /// Reference step, R/c (PEFRL).
 const DT_REF: f64 = 1e-4;
+/// The reference step at quick fidelity, R/c: at 400 + 400 points PEFRL at 2·10⁻⁴ and 10⁻⁴
+/// agree to 3·10⁻⁶ in e (module doc), far below the grid's errors and the 10⁻⁴ band.
+const DT_REF_QUICK: f64 = 2e-4;
 /// The dissertation's step, R/c (Ch. 4.1), with its 4th-order symplectic scheme.
 const DISSERTATION: (Method, f64) = (Method::ForestRuth, 1e-3);
 /// Scene seed: sample 0 of the `ch4` pool.
@@ -82,9 +91,23 @@ const SEED: u64 = 1001;
 /// Observables charted, with their axis labels.
 const OBSERVABLES: [(&str, &str); 2] = [("e", "|e − e_ref|"), ("beta", "|β − β_ref|")];
 
-/// The Δt grid, R/c: 10^(k/6) for k = −21 … −12 (3.2·10⁻⁴ … 10⁻²).
-fn grid() -> Vec<f64> {
-    (-21..=-12).map(|k| 10f64.powf(f64::from(k) / 6.0)).collect()
+/// The Δt grid, R/c: 10^(k/6) for k = −21 … −12 (3.2·10⁻⁴ … 10⁻²) at full fidelity, k = −18 …
+/// −12 (one decade, 10⁻³ … 10⁻²) at quick, where the steps below 10⁻³ cost most of the case
+/// (62 % of its run time) and add nothing the full tier does not show.
+fn grid(fidelity: Fidelity) -> Vec<f64> {
+    let k0 = match fidelity {
+        Fidelity::Quick => -18,
+        Fidelity::Full => -21,
+    };
+    (k0..=-12).map(|k| 10f64.powf(f64::from(k) / 6.0)).collect()
+}
+
+/// The reference run's step.
+fn dt_ref(fidelity: Fidelity) -> f64 {
+    match fidelity {
+        Fidelity::Quick => DT_REF_QUICK,
+        Fidelity::Full => DT_REF,
+    }
 }
 
 /// Points in the disk and in the wall.
@@ -165,10 +188,10 @@ impl Reproduction for Case {
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let mut out = Vec::new();
         for &g in &GAMMAS {
-            out.push(spec(cfg, format!("ref_g{g}"), Method::Pefrl, g, DT_REF));
+            out.push(spec(cfg, format!("ref_g{g}"), Method::Pefrl, g, dt_ref(cfg.fidelity)));
             out.push(spec(cfg, format!("dissertation_g{g}"), DISSERTATION.0, g, DISSERTATION.1));
             for m in Method::ALL {
-                for dt in grid() {
+                for dt in grid(cfg.fidelity) {
                     out.push(spec(cfg, format!("{}_g{g}_dt{dt:.6}", m.name()), m, g, dt));
                 }
             }
@@ -176,7 +199,7 @@ impl Reproduction for Case {
         out
     }
 
-    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+    fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
         let tags: Vec<String> = GAMMAS.iter().map(|g| format!("g={g}")).collect();
         let mut out = Outcome { plot: plot_tags(&Method::ALL, &OBSERVABLES, &tags), ..Default::default() };
@@ -204,7 +227,7 @@ impl Reproduction for Case {
                     runs: Method::ALL
                         .iter()
                         .flat_map(|&m| {
-                            grid().into_iter().filter_map(move |dt| {
+                            grid(cfg.fidelity).into_iter().filter_map(move |dt| {
                                 find(&format!("{}_g{g}_dt{dt:.6}", m.name())).map(|r| (m, dt, dt, r))
                             })
                         })
