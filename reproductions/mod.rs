@@ -33,6 +33,7 @@ pub mod stability_dt;
 pub mod wp_model_a;
 pub mod wp_model_b;
 pub mod wp_oblique;
+pub mod wp_resolution;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
@@ -65,6 +66,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &wp_model_a::Case,
         &wp_model_b::Case,
         &wp_oblique::Case,
+        &wp_resolution::Case,
     ]
 }
 

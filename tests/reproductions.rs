@@ -49,7 +49,8 @@ cases!(
     stability_dt,
     wp_model_a,
     wp_model_b,
-    wp_oblique
+    wp_oblique,
+    wp_resolution
 );
 
 #[test]
