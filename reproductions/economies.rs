@@ -52,6 +52,28 @@ pub const ECONOMIES: &[Economy] = &[
         status: Adopted,
     },
     Economy {
+        id: "ch4_400_points",
+        cases: &["fig4_05", "fig4_06", "fig4_07"],
+        instead: "400 points in disk and wall",
+        of: "the dissertation's 1600 + 1600 points (Ch. 4.1)",
+        saves: "4× CPU (0.11 s against 0.44 s an impact)",
+        change: "at γ = 30°, 4 lattice samples: e −0.109 ± 0.038, β +0.64 ± 0.25, outside the bands of fig4_05 \
+                 (±0.05) and fig4_06 (±0.1): the coarser surface is another surface (δ is a third of its spacing, not \
+                 two thirds)",
+        evidence: "wp_resolution's entries `ch4_e_change_400_to_1600`, `ch4_beta_change_400_to_1600`",
+        status: Rejected,
+    },
+    Economy {
+        id: "model_a_large_step",
+        cases: &["wp_resolution"],
+        instead: "velocity Verlet at 0.25 √(m/κ) for model A up to R = 80 d0 (23 233 points)",
+        of: "Forest–Ruth at 5·10⁻³ √(m/κ) (Ch. 2.1.3)",
+        saves: "≈ 150× (a 23 233-point impact at 0.1c takes 0.58 s)",
+        change: "|e(Δt) − e(Δt/2)| ≤ 5.8·10⁻⁴ over the five sizes (entry `model_a_step_error_max`, band 10⁻³)",
+        evidence: "`restitution run wp_resolution --quick`",
+        status: Adopted,
+    },
+    Economy {
         id: "static_disk_on_wall",
         cases: &["fig6_01", "fig6_02"],
         instead: "the static equilibrium by Newton's method (faer sparse Cholesky, `Job::DiskOnWall`)",

@@ -14,11 +14,15 @@
 //!   Δt = 0.25 √(m/κ) = 0.25 d0/c (the economy of `wp_model_a`: |Δe| ≲ 10⁻⁴ near 0.5 √(m/κ)), each
 //!   also at Δt/2: `model_a_step_error_max` is the largest |e(Δt) − e(Δt/2)|.
 //! * The Ch. 4 scene (`shared::ch4::scene`, velocity Verlet): γ = 30°, disk and wall of N = 400,
-//!   1600 (quick; 4 lattice samples each) and 400, 1600, 6400 (12 samples) and 25 600 (4 samples)
+//!   1600 (quick and full, 12 lattice samples each), 6400 (12 samples) and 25 600 (4 samples)
 //!   at full, at Δt = 10⁻³ R/c up to 1600 points, 2.5·10⁻⁴ at 6400 and 10⁻⁴ at 25 600 (the force
 //!   jump at Eq 1.16's threshold costs energy at first order in Δt, and more surface pairs cross
 //!   it as N grows: at 6400 points 10⁻³ and 5·10⁻⁴ R/c break the 1 % energy bound, `fig4_06`).
 //!   The changes are of the sample means; single impacts are not converged in Δt (`wp_oblique`).
+//!   δ = 0.03 R is fixed in R, so it grows against the spacing as N grows (a third of the spacing at
+//!   400 points, two thirds at 1600, 1.4 at 6400): at full, 400 and 6400 points are also run with
+//!   δ = 0.03 R √(1600/N) (series `… δ ∝ spacing`, values `ch4_scaled_*`), the dissertation's
+//!   surface at another resolution.
 //! * Model B (`modal`, Forest–Ruth at 5·10⁻³ R/c, v = 0.1c): N = 50, 110, 200, 437 modes (quick) and
 //!   760, 1189 (full), and N = 437 at twice the default quadrature points.
 //!
@@ -29,18 +33,24 @@
 //!   would take ≈ 150× as long). From 40 to 80 d0 e changes by −0.0017 and its 1/R extrapolation
 //!   is 0.963, still 0.012 above model B's 0.9506 (N = 1189): the A–B gap of fig2_02 is not a size
 //!   effect of model A.
-//! * Ch. 4 at γ = 30°: e = 0.780 ± 0.037 (400 points), 0.672 ± 0.008 (1600); β = −0.80 ± 0.09,
-//!   −0.16 ± 0.23 (4 samples): 400 points are too few (known deviations); 0.11 s and 0.44 s of CPU
-//!   an impact.
+//! * Ch. 4 at γ = 30° (12 samples): e = 0.711 ± 0.034 (400 points), 0.674 ± 0.015 (1600),
+//!   0.495 ± 0.028 (6400, full; 11 of 12 complete); β = −0.60 ± 0.10, −0.28 ± 0.11, +0.17 ± 0.05.
+//!   With δ scaled to the spacing (full): e = 0.652 ± 0.031 (400), 0.332 ± 0.047 (6400), β =
+//!   −0.20 ± 0.13, −0.43 ± 0.06. From 400 to 1600 points the change is the roughness's (δ/spacing);
+//!   from 1600 to 6400 e falls with either roughness: the model's contact (a0, V0, l_th per point
+//!   pair, m per point) does not scale to a continuum limit (the known deviations say how). 25 600
+//!   points: none of 4 completes. CPU an impact: 0.13, 0.87, 9.4 s (velocity Verlet; 6400 at
+//!   2.5·10⁻⁴ R/c).
 //! * Model B: e = 0.9419, 0.9452, 0.9475, 0.9491 for N = 50, 110, 200, 437; doubling the
 //!   quadrature points changes e by 8·10⁻¹⁶ (the midpoint rule converges spectrally, `modal`).
 //!
 //! **Charts.** e against the number of points (modes for model B), log x; the wall time of each
 //! run is in the series `wall time …` (tables).
 //!
-//! **Fidelities.** quick: model A at all five sizes (≈ 2 s), Ch. 4 at 400 and 1600 points × 4
-//! samples (≈ 3 s), model B up to 437 modes (≈ 10 s). Full adds the Ch. 4 sizes 6400 and 25 600
-//! and 12 samples, and model B's 760 and 1189 modes.
+//! **Fidelities.** quick: model A at all five sizes (≈ 2 s), Ch. 4 at 400 and 1600 points × 12
+//! samples (≈ 12 s), model B up to 437 modes (≈ 1 s). Full adds the Ch. 4 sizes 6400 and 25 600,
+//! the scaled-roughness runs, and model B's 760 and 1189 modes (229 s of run time without the
+//! scaled runs).
 //!
 //! **Reference data:** `reference-data/wp_resolution.json`.
 
@@ -69,18 +79,24 @@ const V_B: f64 = 0.1;
 /// The case.
 pub struct Case;
 
-/// (points, Δt in R/c, samples) of the Ch. 4 sizes.
+/// (points, Δt in R/c, samples) of the Ch. 4 sizes at δ = 0.03 R. Quick runs the full tier's 12
+/// samples at 400 and 1600 points (≈ 12 s): with 4, the standard error of the change in e
+/// (0.038) was as wide as its band.
 fn ch4_sizes(cfg: &RunConfig) -> Vec<(usize, f64, u64)> {
+    let n = cfg.samples_or(12) as u64;
     match cfg.fidelity {
-        Fidelity::Quick => {
-            let n = cfg.samples_or(4) as u64;
-            vec![(400, 1e-3, n), (1600, 1e-3, n)]
-        }
-        Fidelity::Full => {
-            let n = cfg.samples_or(12) as u64;
-            vec![(400, 1e-3, n), (1600, 1e-3, n), (6400, 2.5e-4, n), (25_600, 1e-4, n.min(4))]
-        }
+        Fidelity::Quick => vec![(400, 1e-3, n), (1600, 1e-3, n)],
+        Fidelity::Full => vec![(400, 1e-3, n), (1600, 1e-3, n), (6400, 2.5e-4, n), (25_600, 1e-4, n.min(4))],
     }
+}
+
+/// (points, Δt in R/c) of the Ch. 4 sizes with the roughness scaled with the spacing,
+/// δ = 0.03 R √(1600/N) (the same δ/spacing as the dissertation's 1600-point disk), full only.
+const SCALED: [(usize, f64); 2] = [(400, 1e-3), (6400, 2.5e-4)];
+
+/// δ scaled to `n` points.
+fn scaled_delta(n: usize) -> f64 {
+    ch4::DELTA * (ch4::POINTS as f64 / n as f64).sqrt()
 }
 
 /// (n_max, N) of the model-B mode sets.
@@ -167,6 +183,18 @@ impl Reproduction for Case {
                 out.push(run);
             }
         }
+        if cfg.fidelity == Fidelity::Full {
+            let samples = cfg.samples_or(12) as u64;
+            for (n, dt) in SCALED {
+                for s in 0..samples {
+                    let mut scene = ch4::scene(GAMMA.to_radians().tan(), n, scaled_delta(n), ch4::seed(cfg, s));
+                    scene.dt = dt;
+                    let mut run = ch4::run(&format!("ch4d_N{n}"), GAMMA.to_radians().tan(), s, scene);
+                    run.coords.insert("points".into(), n as f64);
+                    out.push(run);
+                }
+            }
+        }
         for (nmax, n) in mode_sets(cfg.fidelity) {
             out.push(model_b_run(nmax, n, 1));
         }
@@ -185,6 +213,8 @@ impl Reproduction for Case {
                     "e model A (0.1c)".into(),
                     "e Ch. 4 (γ = 30°)".into(),
                     "β Ch. 4 (γ = 30°)".into(),
+                    "e Ch. 4, δ ∝ spacing".into(),
+                    "β Ch. 4, δ ∝ spacing".into(),
                     "e model B (0.1c)".into(),
                 ],
                 ..Default::default()
@@ -241,7 +271,19 @@ impl Reproduction for Case {
                 }
             }
         }
-        out.series.extend([e4, b4, w4]);
+        // The same with δ scaled to the spacing (full only), against the 1600-point runs.
+        let e4d = Series::from_samples("e Ch. 4, δ ∝ spacing", "e", &pairs(runs, "ch4d_N", "points", "e"));
+        let b4d = Series::from_samples("β Ch. 4, δ ∝ spacing", "beta", &pairs(runs, "ch4d_N", "points", "beta"));
+        for (n, _) in SCALED {
+            let x = n as f64;
+            if let (Some(e0), Some(e1), Some(b0), Some(b1)) =
+                (mean_at(&e4, 1600.0), mean_at(&e4d, x), mean_at(&b4, 1600.0), mean_at(&b4d, x))
+            {
+                out.values.insert(format!("ch4_scaled_e_change_1600_to_{n}"), e1 - e0);
+                out.values.insert(format!("ch4_scaled_beta_change_1600_to_{n}"), b1 - b0);
+            }
+        }
+        out.series.extend([e4, b4, w4, e4d, b4d]);
 
         // Model B: modes and quadrature.
         let b: Vec<(f64, f64)> = mode_sets(cfg.fidelity)
