@@ -99,15 +99,29 @@ pub const ECONOMIES: &[Economy] = &[
         status: Adopted,
     },
     Economy {
+        id: "model_a_pefrl",
+        cases: &["fig2_05"],
+        instead: "PEFRL at Δt = 0.1 √(m/κ)",
+        of: "Forest–Ruth at 5·10⁻³ √(m/κ) (Ch. 2.1.3's symplectic check of model A)",
+        saves: "15× the force evaluations (40 against 600 per √(m/κ)); fig2_05's quick tier 11 s of CPU against 82 s",
+        change: "every verdict unchanged; prefactor 1.124, fit rms 0.03757 against 0.03756; t_f within 7·10⁻⁵ \
+                 (relative) of the dissertation's RK4 at 1.6·10⁻³ √(m/κ) (entry `dt_sensitivity`, band 10⁻³); energy \
+                 error 3·10⁻⁸ (band 10⁻⁶)",
+        evidence: "`restitution run fig2_05 --quick` before and after (session 6)",
+        status: Adopted,
+    },
+    Economy {
         id: "model_a_velocity_verlet",
         cases: &["fig2_02", "fig2_05"],
-        instead: "velocity Verlet near its stability limit (Δt ≈ 0.5–0.7 √(m/κ))",
+        instead: "velocity Verlet near its stability limit (Δt ≈ 0.25–0.7 √(m/κ))",
         of: "RK4 at Δt = 1.6·10⁻³ √(m/κ) and Forest–Ruth at 5·10⁻³ √(m/κ) (Ch. 2.1.3)",
         saves: "≈ 270× the force evaluations of Forest–Ruth at 5·10⁻³ √(m/κ) for |Δe| ≤ 10⁻⁴ (22 evaluations per \
                 R/c at 0.1c against 6000)",
-        change: "|Δe| ≤ 10⁻⁴ against a converged reference (wp_model_a); fig2_02's and fig2_05's bands are ≥ 10⁻²",
-        evidence: "`restitution run wp_model_a --quick` (work–precision table in its module doc). Not adopted: \
-                   fig2_02's and fig2_05's entries (neighbour changes, contact time) have not been rerun with it",
+        change: "|Δe| ≤ 10⁻⁴ against a converged reference (wp_model_a), ≤ 5.8·10⁻⁴ at 0.25 √(m/κ) for R = 10 … 80 d0 \
+                 (wp_resolution); but its energy error (2.6·10⁻⁵ at R = 20 d0, 4.5·10⁻⁶ at 40 d0, 0.25 √(m/κ)) \
+                 breaks fig2_05's 10⁻⁶ band, so fig2_05 uses PEFRL instead",
+        evidence: "`restitution run wp_model_a --quick`, `restitution run wp_resolution --quick`. Not adopted in \
+                   fig2_02: its 12-orientation full tier would need its neighbour-change and energy entries rerun",
         status: Measured,
     },
     Economy {

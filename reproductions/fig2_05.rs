@@ -8,10 +8,14 @@
 //! all points feel the wall V0 e^{−a0 y} of Eq. 2.1 with a0 = 500/R, V0 = m c² a0 d0/2) falls
 //! normally at v_i; contact = wall force above 10⁻³ of its peak
 //! (`measure::DEFAULT_CONTACT_THRESHOLD`). Each point averages orientations θ = π n/72,
-//! n = 1, 2, ... (as Fig. 2.2 does; Fig. 2.5 does not say). Forest–Ruth at
-//! Δt = 5·10⁻³ √(m/κ), the symplectic step the dissertation checked model A with
-//! (Ch. 2.1.3); one run is repeated at the RK4 step 1.6·10⁻³ √(m/κ) (`presets::model_a_dt`)
-//! to show Δt does not matter.
+//! n = 1, 2, ... (as Fig. 2.2 does; Fig. 2.5 does not say). PEFRL at Δt = 0.1 √(m/κ)
+//! (below); one run is repeated with the dissertation's RK4 at 1.6·10⁻³ √(m/κ)
+//! (`presets::model_a_dt`) to show that neither the method nor Δt matters (`dt_sensitivity`).
+//!
+//! **Economy (session 6).** The dissertation's steps (RK4 1.6·10⁻³, Forest–Ruth 5·10⁻³ √(m/κ))
+//! cost 2500 and 600 force evaluations per √(m/κ); PEFRL at 0.1 √(m/κ) costs 40, 15× less than
+//! Forest–Ruth. Velocity Verlet at 0.25 √(m/κ) (`wp_resolution`) would cost 4 but its energy
+//! error, 2.6·10⁻⁵ at R = 20 d0 and 4.5·10⁻⁶ at 40 d0, breaks this case's 10⁻⁶ band.
 //!
 //! Times are in R/c, so Eq. 1.11 predicts one curve for every R (t_f c/R = π √(ln(4c/v))).
 //! a0 is kept at 500/R for every size: the finite-a0 correction goes as 1/(a0 R) (Ch. 2.1.2),
@@ -22,8 +26,9 @@
 //! standard error); `fit_rms_residual` is the relative rms residual of that fit. The plot
 //! shows the fitted curve and Eq. 1.11 itself (A = 1).
 //!
-//! **Fidelities.** quick: R = 20 d0 (4 speeds × 2 orientations) and 40 d0 (2 speeds × 1), ~60 s
-//! of CPU;
+//! **Fidelities.** quick: R = 20 d0 (4 speeds × 2 orientations) and 40 d0 (2 speeds × 1), ≈ 11 s
+//! of CPU (82 s with Forest–Ruth at 5·10⁻³ √(m/κ), summed on a loaded machine; every verdict and
+//! the prefactor 1.124 unchanged, t_f within 7·10⁻⁵ of RK4's);
 //! full: R = 40, 60, 70, 80 d0, v_i = 0.01 … 0.2 c (Fig. 2.2's range below the plastic
 //! threshold 0.2 c; Fig. 2.5's own speeds are not in the text), 12 orientations.
 //!
@@ -42,8 +47,11 @@ use std::f64::consts::PI;
 
 /// Wall stiffness a0, 1/R (Ch. 2.2.1: a0 = 25/d0 = 500/R).
 const A0: f64 = 500.0;
-/// The symplectic step of Ch. 2.1.3 relative to the RK4 step of `presets::model_a_dt`.
-const SYMPLECTIC_OVER_RK4_STEP: f64 = 5.0 / 1.6;
+/// The main runs' integrator: PEFRL (4th-order symplectic, 4 stages) at [`MAIN_STEP`], instead
+/// of the dissertation's Forest–Ruth at 5·10⁻³ √(m/κ) (module doc, **Economy**).
+const MAIN_METHOD: Method = Method::Pefrl;
+/// The main runs' step, √(m/κ).
+const MAIN_STEP: f64 = 0.1;
 /// The run repeated at the RK4 step: (R/d0, v, orientation n).
 const DT_CHECK: (f64, f64, u32) = (20.0, 0.2, 1);
 
@@ -81,9 +89,9 @@ fn plan(cfg: &RunConfig) -> Plan {
     }
 }
 
-fn run(r: f64, v: f64, n: u32, dt: f64, seed: u64, label: String) -> RunSpec {
+fn run(r: f64, v: f64, n: u32, method: Method, dt: f64, seed: u64, label: String) -> RunSpec {
     let theta = PI * f64::from(n) / 72.0;
-    let mut scene = presets::model_a(v, theta, A0, r, Method::ForestRuth, dt);
+    let mut scene = presets::model_a(v, theta, A0, r, method, dt);
     scene.seed = seed;
     let coords =
         BTreeMap::from([("R_over_d0".into(), r), ("v".into(), v), ("n".into(), f64::from(n)), ("dt".into(), dt)]);
@@ -107,15 +115,15 @@ impl Reproduction for Case {
         let p = plan(cfg);
         let mut runs = Vec::new();
         for (r, speeds, orientations) in &p.sizes {
-            let dt = presets::model_a_dt(*r) * SYMPLECTIC_OVER_RK4_STEP;
+            let dt = MAIN_STEP / r;
             for &v in speeds {
                 for n in 1..=*orientations {
-                    runs.push(run(*r, v, n, dt, cfg.seed, format!("R{r}_v{v}_th{n}")));
+                    runs.push(run(*r, v, n, MAIN_METHOD, dt, cfg.seed, format!("R{r}_v{v}_th{n}")));
                 }
             }
         }
         let (r, v, n) = p.dt_check;
-        runs.push(run(r, v, n, presets::model_a_dt(r), cfg.seed, format!("dtcheck_R{r}_v{v}_th{n}")));
+        runs.push(run(r, v, n, Method::Rk4, presets::model_a_dt(r), cfg.seed, format!("dtcheck_R{r}_v{v}_th{n}")));
         runs
     }
 
