@@ -131,6 +131,17 @@ fn model_b_run(nmax: u32, n: usize, points_factor: usize) -> RunSpec {
     }
 }
 
+/// Sample `s` of the Ch. 4 scene at γ = [`GAMMA`] with `n` points, roughness `delta`, step `dt`,
+/// labelled `{prefix}_N{n}_…`.
+fn ch4_run(prefix: &str, n: usize, dt: f64, delta: f64, s: u64, cfg: &RunConfig) -> RunSpec {
+    let tan = GAMMA.to_radians().tan();
+    let mut scene = ch4::scene(tan, n, delta, ch4::seed(cfg, s));
+    scene.dt = dt;
+    let mut run = ch4::run(&format!("{prefix}_N{n}"), tan, s, scene);
+    run.coords.insert("points".into(), n as f64);
+    run
+}
+
 /// Runs whose label starts with `prefix`: (x coordinate, observable) pairs.
 fn pairs(runs: &[RunResult], prefix: &str, x: &str, obs: &str) -> Vec<(f64, f64)> {
     runs.iter()
@@ -175,24 +186,11 @@ impl Reproduction for Case {
             out.push(model_a_run(r, true));
         }
         for (n, dt, samples) in ch4_sizes(cfg) {
-            for s in 0..samples {
-                let mut scene = ch4::scene(GAMMA.to_radians().tan(), n, ch4::DELTA, ch4::seed(cfg, s));
-                scene.dt = dt;
-                let mut run = ch4::run(&format!("ch4_N{n}"), GAMMA.to_radians().tan(), s, scene);
-                run.coords.insert("points".into(), n as f64);
-                out.push(run);
-            }
+            out.extend((0..samples).map(|s| ch4_run("ch4", n, dt, ch4::DELTA, s, cfg)));
         }
         if cfg.fidelity == Fidelity::Full {
-            let samples = cfg.samples_or(12) as u64;
             for (n, dt) in SCALED {
-                for s in 0..samples {
-                    let mut scene = ch4::scene(GAMMA.to_radians().tan(), n, scaled_delta(n), ch4::seed(cfg, s));
-                    scene.dt = dt;
-                    let mut run = ch4::run(&format!("ch4d_N{n}"), GAMMA.to_radians().tan(), s, scene);
-                    run.coords.insert("points".into(), n as f64);
-                    out.push(run);
-                }
+                out.extend((0..cfg.samples_or(12) as u64).map(|s| ch4_run("ch4d", n, dt, scaled_delta(n), s, cfg)));
             }
         }
         for (nmax, n) in mode_sets(cfg.fidelity) {
