@@ -106,8 +106,9 @@ pub const ECONOMIES: &[Economy] = &[
         saves: "15× the force evaluations (40 against 600 per √(m/κ)); fig2_05's quick tier 11 s of CPU against 82 s",
         change: "every verdict unchanged; prefactor 1.124, fit rms 0.03757 against 0.03756; t_f within 7·10⁻⁵ \
                  (relative) of the dissertation's RK4 at 1.6·10⁻³ √(m/κ) (entry `dt_sensitivity`, band 10⁻³); energy \
-                 error 3·10⁻⁸ (band 10⁻⁶)",
-        evidence: "`restitution run fig2_05 --quick` before and after (session 6)",
+                 error 3·10⁻⁸ (band 10⁻⁶). At full 2 of 241 runs (R = 80 d0, 0.2c, where the disk deforms \
+                 plastically) exceed the energy band (1.9·10⁻⁵, 1.2·10⁻⁶): a known deviation of this economy",
+        evidence: "`restitution run fig2_05 --quick` before and after; `--full` (1531 s of run time, session 6)",
         status: Adopted,
     },
     Economy {
