@@ -16,10 +16,14 @@ use std::collections::BTreeMap;
 
 fn main() {
     let a: Vec<String> = std::env::args().skip(1).collect();
-    let num = |i: usize, d: f64| a.get(i).map_or(d, |s| s.parse().unwrap_or_else(|_| panic!("argument {i}: `{s}` is not a number")));
+    let num = |i: usize, d: f64| {
+        a.get(i).map_or(d, |s| s.parse().unwrap_or_else(|_| panic!("argument {i}: `{s}` is not a number")))
+    };
     let (gamma, points, delta, seeds, t_max) =
         (num(0, 30.0), num(1, 1600.0) as usize, num(2, 0.03), num(3, 3.0) as u64, num(4, 12.0));
-    println!("seed\tfolded_ever\tmax_at_once\tfolded_at_end\tfirst_fold_t\tcentroid_r_min\tcentroid_r_median\ttriangles");
+    println!(
+        "seed\tfolded_ever\tmax_at_once\tfolded_at_end\tfirst_fold_t\tcentroid_r_min\tcentroid_r_median\ttriangles"
+    );
     for seed in 1..=seeds {
         let mut spec = presets::oblique_ch4_centred(gamma.to_radians(), 0.1, points, points, delta, seed);
         spec.integrator = Method::VelocityVerlet;
@@ -49,7 +53,9 @@ fn main() {
                 if area2(s, t) <= 0.0 {
                     now += 1;
                     ever.entry(ti).or_insert_with(|| {
-                        let (x, y) = t.iter().fold((0.0, 0.0), |(x, y), &p| (x + s.x(p as usize) / 3.0, y + s.y(p as usize) / 3.0));
+                        let (x, y) = t
+                            .iter()
+                            .fold((0.0, 0.0), |(x, y), &p| (x + s.x(p as usize) / 3.0, y + s.y(p as usize) / 3.0));
                         ((x - cx).powi(2) + (y - cy).powi(2)).sqrt() / disk.radius.max(1e-12)
                     });
                     if first.is_nan() {

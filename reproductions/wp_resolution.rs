@@ -55,7 +55,9 @@
 //! **Reference data:** `reference-data/wp_resolution.json`.
 
 use super::shared::ch4;
-use crate::harness::{Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::harness::{
+    Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
+};
 use crate::integrate::Method;
 use crate::modal::{ImpactRun, ModelB};
 use crate::scene::presets;
@@ -308,7 +310,11 @@ impl Reproduction for Case {
         out.series.push(Series::from_samples("e model B (0.1c)", "e", &b));
         out.series.push(Series::from_samples("wall time model B", "s", &b_wall));
         for r in runs.iter().filter(|r| r.result.is_err()) {
-            out.notes.push(format!("run {} failed: {}", r.spec.label, r.result.as_ref().err().cloned().unwrap_or_default()));
+            out.notes.push(format!(
+                "run {} failed: {}",
+                r.spec.label,
+                r.result.as_ref().err().cloned().unwrap_or_default()
+            ));
         }
         Ok(out)
     }
