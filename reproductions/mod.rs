@@ -5,7 +5,6 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
-pub mod economies;
 pub mod fig2_02;
 pub mod fig2_03;
 pub mod fig2_04;
@@ -29,6 +28,8 @@ pub mod fig6_01;
 pub mod fig6_02;
 pub mod fig6_03;
 mod shared;
+/// Every measured economy (`shared/economies.rs`), for REPORT.md.
+pub use shared::economies::ECONOMIES;
 pub mod stability_dt;
 pub mod wp_model_a;
 pub mod wp_model_b;

@@ -36,7 +36,7 @@
 //! velocity Verlet at 30° (147 force evaluations per R/c, against Forest–Ruth's 300) and
 //! Forest–Ruth at 70° (440, velocity Verlet 464), and nothing reaches 10⁻⁸. For the statistics of
 //! Figs 4.5–4.7 (sample spread ≈ 0.05) any stable step is converged: the Ch. 4 pool now runs
-//! velocity Verlet at 10⁻³ R/c (`shared::ch4`, `reproductions/economies.rs`).
+//! velocity Verlet at 10⁻³ R/c (`shared::ch4`, `reproductions/shared/economies.rs`).
 //!
 //! **At the dissertation's 1600 + 1600 points (session 5 probes, `restitution preset oblique`, seed
 //! 1).** Single impacts are far from converged: e = 0.6510 (Forest–Ruth 10⁻³ R/c) against 0.6762
@@ -50,7 +50,7 @@
 //! 0.699, 0.677, 0.679 against Forest–Ruth's 0.709, 0.702, 0.697, 0.680, 0.672, and β within its
 //! standard error (≈ 0.2). Session 6 paired the pool's 108 quick impacts: 3·10⁻³ R/c is rejected
 //! (its energy errors at grazing incidence break fig4_05's `e_error_from_energy` band), velocity
-//! Verlet at 10⁻³ R/c is adopted (`reproductions/economies.rs`).
+//! Verlet at 10⁻³ R/c is adopted (`reproductions/shared/economies.rs`).
 //!
 //! Work, orders and the error floor: `reproductions/shared/wp.rs`.
 //!

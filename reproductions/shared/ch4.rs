@@ -23,7 +23,7 @@
 //! Rejected: velocity Verlet at 3·10⁻³ R/c (≈ 8.5× cheaper; paired Δe = 0.001 ± 0.004, Δβ =
 //! 0.009 ± 0.010) and at 2·10⁻³: their energy errors at grazing incidence push fig4_05's
 //! `e_error_from_energy` to 0.013 and 0.018, outside its band of 0.01 (Forest–Ruth 0.002,
-//! velocity Verlet at 10⁻³ 0.0023). `reproductions/economies.rs` lists this.
+//! velocity Verlet at 10⁻³ 0.0023). `reproductions/shared/economies.rs` lists this.
 //!
 //! **Cost.** One 1600 + 1600-point impact takes ≈ 0.4 s of CPU (≈ 12 000 velocity-Verlet
 //! steps). The three quick cases together (108 impacts: this plan's 60, fig4_06's 48) took

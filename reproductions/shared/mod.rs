@@ -5,6 +5,7 @@
 pub mod ch4;
 pub mod ch5;
 pub mod ch6;
+pub mod economies;
 pub mod wp;
 
 /// Poisson's ratio of our random lattice, measured by `fig4_03` at full fidelity (10 bands of

@@ -140,14 +140,14 @@ fn economies_section(w: &mut String) {
     let _ = writeln!(
         w,
         "## Economies\n\nWhere a case models less than the dissertation's full model, what that saves and what it \
-         was measured to change (`reproductions/economies.rs`).\n"
+         was measured to change (`reproductions/shared/economies.rs`).\n"
     );
     let _ = writeln!(
         w,
         "| economy: what is modelled | cases | instead of | saves | change in the answer | measured by | status |"
     );
     let _ = writeln!(w, "|---|---|---|---|---|---|---|");
-    for e in crate::reproductions::economies::ECONOMIES {
+    for e in crate::reproductions::ECONOMIES {
         let _ = writeln!(
             w,
             "| **{}**: {} | {} | {} | {} | {} | {} | {} |",

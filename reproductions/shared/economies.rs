@@ -149,7 +149,7 @@ mod tests {
     fn cases_exist() {
         for e in super::ECONOMIES {
             for c in e.cases {
-                assert!(super::super::find(c).is_ok(), "economy {}: no case {c}", e.id);
+                assert!(crate::reproductions::find(c).is_ok(), "economy {}: no case {c}", e.id);
             }
         }
     }
