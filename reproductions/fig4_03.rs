@@ -90,7 +90,7 @@ impl Reproduction for Case {
         (0..p.samples)
             .map(|s| {
                 // Lattice seed: the base seed's block of 1000, one per sample.
-                let seed = cfg.seed.wrapping_mul(1000).wrapping_add(s);
+                let seed = super::shared::lattice_seed(cfg, s);
                 let job = Job::BandStretch(BandStretch {
                     n: POINTS,
                     length,

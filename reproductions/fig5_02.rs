@@ -119,7 +119,7 @@ impl Reproduction for Case {
                 // Fixed v_n = 0.1 c: |v| = v_n √(1 + Ψ₁²).
                 runs.push(c5::run("vn", SOFT, p, SPEED * (1.0 + p * p).sqrt(), k, cfg));
                 let mut small = c5::run("small", SOFT, p, SPEED, k, cfg);
-                small.job = Job::impact(c5::scene(p, SPEED, (400, 2000), SOFT, cfg.seed * 1000 + k));
+                small.job = Job::impact(c5::scene(p, SPEED, (400, 2000), SOFT, super::shared::lattice_seed(cfg, k)));
                 runs.push(small);
                 if cfg.fidelity == Fidelity::Full {
                     runs.push(c5::run("slow", SOFT, p, SLOW, k, cfg));

@@ -121,10 +121,13 @@ fn model_a_run(r: f64, half: bool) -> RunSpec {
     RunSpec { label, coords: coords(&[("R_over_d0", r), ("dt", dt)]), job: Job::impact(scene) }
 }
 
+/// Model B with `nmax`, `n` modes at `points_factor` × the default quadrature points: the
+/// mode series is labelled `B_N…`, the quadrature check `Bquad_N…`.
 fn model_b_run(nmax: u32, n: usize, points_factor: usize) -> RunSpec {
     let mut m = ModelB::with_modes(nmax, n);
     m.n_points *= points_factor;
-    let label = format!("B_N{n}_P{}", m.n_points);
+    let prefix = if points_factor == 1 { "B" } else { "Bquad" };
+    let label = format!("{prefix}_N{n}_P{}", m.n_points);
     let run = ImpactRun { trace_every: 0, ..ImpactRun::at(V_B) };
     RunSpec {
         label,
@@ -144,15 +147,22 @@ fn ch4_run(prefix: &str, n: usize, dt: f64, delta: f64, s: u64, cfg: &RunConfig)
     run
 }
 
-/// Runs whose label starts with `prefix`: (x coordinate, observable) pairs.
-fn pairs(runs: &[RunResult], prefix: &str, x: &str, obs: &str) -> Vec<(f64, f64)> {
+/// (coordinate `x`, value) of the successful runs whose label starts with `prefix`.
+fn pairs(runs: &[RunResult], prefix: &str, x: &str, value: impl Fn(&RunResult) -> Option<f64>) -> Vec<(f64, f64)> {
     runs.iter()
         .filter(|r| r.spec.label.starts_with(prefix))
-        .filter_map(|r| {
-            let v = if obs == "wall_s" { r.result.as_ref().ok().map(|_| r.wall_s) } else { r.get(obs) };
-            v.map(|v| (r.spec.coord(x), v))
-        })
+        .filter_map(|r| value(r).map(|v| (r.spec.coord(x), v)))
         .collect()
+}
+
+/// The observable `name` of a run.
+fn obs(name: &str) -> impl Fn(&RunResult) -> Option<f64> + '_ {
+    move |r| r.get(name)
+}
+
+/// The CPU time of a successful run.
+fn cpu(r: &RunResult) -> Option<f64> {
+    r.result.is_ok().then_some(r.wall_s)
 }
 
 /// The mean of `s` at x, if present.
@@ -246,10 +256,10 @@ impl Reproduction for Case {
         out.series.push(Series::from_samples("wall time model A", "s", &a_wall));
 
         // Ch. 4: sample means of e and β against points.
-        let e4 = Series::from_samples("e Ch. 4 (γ = 30°)", "e", &pairs(runs, "ch4_N", "points", "e"));
-        let b4 = Series::from_samples("β Ch. 4 (γ = 30°)", "beta", &pairs(runs, "ch4_N", "points", "beta"));
-        let w4 = Series::from_samples("wall time Ch. 4", "s", &pairs(runs, "ch4_N", "points", "wall_s"));
-        let energy = pairs(runs, "ch4_N", "points", "energy_error");
+        let e4 = Series::from_samples("e Ch. 4 (γ = 30°)", "e", &pairs(runs, "ch4_N", "points", obs("e")));
+        let b4 = Series::from_samples("β Ch. 4 (γ = 30°)", "beta", &pairs(runs, "ch4_N", "points", obs("beta")));
+        let w4 = Series::from_samples("wall time Ch. 4", "s", &pairs(runs, "ch4_N", "points", cpu));
+        let energy = pairs(runs, "ch4_N", "points", obs("energy_error"));
         if let Some(m) = energy.iter().map(|p| p.1.abs()).reduce(f64::max) {
             out.values.insert("ch4_energy_error_max".into(), m);
         }
@@ -272,8 +282,8 @@ impl Reproduction for Case {
             }
         }
         // The same with δ scaled to the spacing (full only), against the 1600-point runs.
-        let e4d = Series::from_samples("e Ch. 4, δ ∝ spacing", "e", &pairs(runs, "ch4d_N", "points", "e"));
-        let b4d = Series::from_samples("β Ch. 4, δ ∝ spacing", "beta", &pairs(runs, "ch4d_N", "points", "beta"));
+        let e4d = Series::from_samples("e Ch. 4, δ ∝ spacing", "e", &pairs(runs, "ch4d_N", "points", obs("e")));
+        let b4d = Series::from_samples("β Ch. 4, δ ∝ spacing", "beta", &pairs(runs, "ch4d_N", "points", obs("beta")));
         for (n, _) in SCALED {
             let x = n as f64;
             if let (Some(e0), Some(e1), Some(b0), Some(b1)) =
@@ -286,25 +296,10 @@ impl Reproduction for Case {
         out.series.extend([e4, b4, w4, e4d, b4d]);
 
         // Model B: modes and quadrature.
-        let b: Vec<(f64, f64)> = mode_sets(cfg.fidelity)
-            .iter()
-            .filter_map(|&(nmax, n)| {
-                let p = ModelB::with_modes(nmax, n).n_points;
-                find(&format!("B_N{n}_P{p}")).and_then(|r| r.get("e")).map(|e| (n as f64, e))
-            })
-            .collect();
-        let b_wall: Vec<(f64, f64)> = mode_sets(cfg.fidelity)
-            .iter()
-            .filter_map(|&(nmax, n)| {
-                let p = ModelB::with_modes(nmax, n).n_points;
-                find(&format!("B_N{n}_P{p}")).filter(|r| r.result.is_ok()).map(|r| (n as f64, r.wall_s))
-            })
-            .collect();
-        let p0 = ModelB::with_modes(30, 437).n_points;
-        if let (Some(e1), Some(e2)) = (
-            find(&format!("B_N437_P{p0}")).and_then(|r| r.get("e")),
-            find(&format!("B_N437_P{}", 2 * p0)).and_then(|r| r.get("e")),
-        ) {
+        let b = pairs(runs, "B_N", "modes", obs("e"));
+        let b_wall = pairs(runs, "B_N", "modes", cpu);
+        let e437 = |prefix: &str| runs.iter().find(|r| r.spec.label.starts_with(prefix)).and_then(|r| r.get("e"));
+        if let (Some(e1), Some(e2)) = (e437("B_N437_"), e437("Bquad_N437_")) {
             out.values.insert("model_b_quadrature_change".into(), (e2 - e1).abs());
         }
         out.series.push(Series::from_samples("e model B (0.1c)", "e", &b));

@@ -63,16 +63,11 @@ pub fn tans(fidelity: Fidelity) -> Vec<f64> {
 
 /// Samples per angle of the main series: quick 6, full 100 (Ch. 4.3: "100 samples").
 pub fn samples(cfg: &RunConfig) -> u64 {
-    match cfg.fidelity {
-        Fidelity::Quick => cfg.samples_or(6) as u64,
-        Fidelity::Full => cfg.samples_or(100) as u64,
-    }
+    super::samples(cfg, 6, 100)
 }
 
-/// Scene seed of sample `s`.
-pub fn seed(cfg: &RunConfig, s: u64) -> u64 {
-    cfg.seed.wrapping_mul(1000).wrapping_add(s)
-}
+/// Scene seed of sample `s` ([`super::lattice_seed`]).
+pub use super::lattice_seed as seed;
 
 /// The integrator of the plan's impacts: velocity Verlet (issue 9's economy, see the module doc).
 pub const METHOD: Method = Method::VelocityVerlet;

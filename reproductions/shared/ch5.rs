@@ -38,7 +38,7 @@ pub fn scene(psi1: f64, speed: f64, points: (usize, usize), wall: f64, seed: u64
 
 /// One impact at Ψ₁ = tan γ on a wall `wall` (k_a^(w)/k_a^(d)), at speed `speed`.
 pub fn run(prefix: &str, wall: f64, psi1: f64, speed: f64, sample: u64, cfg: &RunConfig) -> RunSpec {
-    let scene = scene(psi1, speed, POINTS, wall, cfg.seed * 1000 + sample);
+    let scene = scene(psi1, speed, POINTS, wall, super::lattice_seed(cfg, sample));
     let coords = BTreeMap::from([
         ("psi1".into(), psi1),
         ("sample".into(), sample as f64),

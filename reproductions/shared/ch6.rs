@@ -12,7 +12,7 @@
 //! applied as such (`InteractionSpec::Load`), there is no second field.
 
 use crate::harness::jobs::{DampedRest, DiskOnWall, Pin};
-use crate::harness::{Fidelity, Job, RunConfig, RunSpec};
+use crate::harness::{Job, RunConfig, RunSpec};
 use crate::integrate::Method;
 use crate::scene::presets;
 use std::collections::BTreeMap;
@@ -39,16 +39,11 @@ pub const NU_DIS: f64 = 0.075;
 /// Lattices (samples) of Figs 6.2 and 6.3: quick 1, full 5 (the text: "if we take more sample by
 /// changing configuration … data may be fitted precisely").
 pub fn lattices(cfg: &RunConfig) -> u64 {
-    match cfg.fidelity {
-        Fidelity::Quick => cfg.samples_or(1) as u64,
-        Fidelity::Full => cfg.samples_or(5) as u64,
-    }
+    super::samples(cfg, 1, 5)
 }
 
-/// Lattice seed of sample `s`: the base seed's block of 1000.
-pub fn seed(cfg: &RunConfig, s: u64) -> u64 {
-    cfg.seed.wrapping_mul(1000).wrapping_add(s)
-}
+/// Lattice seed of sample `s` ([`super::lattice_seed`]).
+pub use super::lattice_seed as seed;
 
 /// A disk-on-wall run labelled `label` at load `load` (m c²/R), lattice seed `seed`.
 pub fn run(label: String, load: f64, seed: u64, pin: Pin, damped: Option<DampedRest>) -> RunSpec {

@@ -8,6 +8,22 @@ pub mod ch6;
 pub mod economies;
 pub mod wp;
 
+use crate::harness::{Fidelity, RunConfig};
+
+/// Lattice (scene) seed of sample `s`: the base seed's block of 1000 (`1000·seed + s`), so that
+/// sample s of a base seed is the same lattice in every case and pool that uses it.
+pub fn lattice_seed(cfg: &RunConfig, s: u64) -> u64 {
+    cfg.seed.wrapping_mul(1000).wrapping_add(s)
+}
+
+/// Samples per point: `quick` or `full` by fidelity, unless `--samples` overrides.
+pub fn samples(cfg: &RunConfig, quick: usize, full: usize) -> u64 {
+    match cfg.fidelity {
+        Fidelity::Quick => cfg.samples_or(quick) as u64,
+        Fidelity::Full => cfg.samples_or(full) as u64,
+    }
+}
+
 /// Poisson's ratio of our random lattice, measured by `fig4_03` at full fidelity (10 bands of
 /// 348 points: ν = 0.253 ± 0.009). The Ch. 4–6 cases evaluate their theories with it beside the
 /// dissertation's ν = 0.075; the test below holds it to fig4_03's committed result.
