@@ -10,7 +10,8 @@
 //! `cargo run --release --example fold_census -- [gamma_deg] [points] [roughness] [seeds] [t_max]`
 //! (defaults 30, 1600, 0.03, 3, 12).
 
-use restitution::integrate::Method;
+use restitution::integrate::{deinterleave, Method};
+use restitution::measure::inverted_triangles;
 use restitution::scene::presets;
 use std::collections::BTreeMap;
 
@@ -30,10 +31,6 @@ fn main() {
         spec.dt = 1e-3;
         let mut sim = spec.build().unwrap_or_else(|e| panic!("scene: {e}"));
         let disk = sim.body("disk").expect("disk").clone();
-        let area2 = |s: &restitution::integrate::State, t: &[u32; 3]| {
-            let [p, q, r] = t.map(|k| k as usize);
-            (s.x(q) - s.x(p)) * (s.y(r) - s.y(p)) - (s.x(r) - s.x(p)) * (s.y(q) - s.y(p))
-        };
         let mut ever: BTreeMap<usize, f64> = BTreeMap::new();
         let (mut max_at_once, mut first) = (0, f64::NAN);
         let steps = (t_max / sim.dt).ceil() as u64;
@@ -48,24 +45,24 @@ fn main() {
             let s = &sim.state;
             let n = disk.range.len() as f64;
             let (cx, cy) = disk.range.clone().fold((0.0, 0.0), |(x, y), i| (x + s.x(i) / n, y + s.y(i) / n));
-            let mut now = 0;
-            for (ti, t) in disk.triangles.iter().enumerate() {
-                if area2(s, t) <= 0.0 {
-                    now += 1;
-                    ever.entry(ti).or_insert_with(|| {
-                        let (x, y) = t
-                            .iter()
-                            .fold((0.0, 0.0), |(x, y), &p| (x + s.x(p as usize) / 3.0, y + s.y(p as usize) / 3.0));
-                        ((x - cx).powi(2) + (y - cy).powi(2)).sqrt() / disk.radius.max(1e-12)
-                    });
-                    if first.is_nan() {
-                        first = s.t;
-                    }
-                }
+            let (x, y) = deinterleave(&s.q);
+            let folded = inverted_triangles(&disk.triangles, &x, &y);
+            if !folded.is_empty() && first.is_nan() {
+                first = s.t;
             }
+            for &ti in &folded {
+                ever.entry(ti).or_insert_with(|| {
+                    let t = disk.triangles[ti];
+                    let (px, py) =
+                        t.iter().fold((0.0, 0.0), |(a, b), &p| (a + x[p as usize] / 3.0, b + y[p as usize] / 3.0));
+                    ((px - cx).powi(2) + (py - cy).powi(2)).sqrt() / disk.radius.max(1e-12)
+                });
+            }
+            let now = folded.len();
             max_at_once = max_at_once.max(now);
         }
-        let at_end = disk.triangles.iter().filter(|t| area2(&sim.state, t) <= 0.0).count();
+        let (x, y) = deinterleave(&sim.state.q);
+        let at_end = inverted_triangles(&disk.triangles, &x, &y).len();
         let mut r: Vec<f64> = ever.values().copied().collect();
         r.sort_by(f64::total_cmp);
         let (rmin, rmed) = (r.first().copied().unwrap_or(f64::NAN), r.get(r.len() / 2).copied().unwrap_or(f64::NAN));

@@ -18,6 +18,7 @@ use restitution::error::{Fault, SimError};
 use restitution::harness::Job;
 use restitution::integrate::Method;
 use restitution::lattice::{random_disk_with, DiskOptions, Lattice, Roughness, Sampling};
+use restitution::measure::inverted_triangles;
 use restitution::scene::presets;
 use restitution::scene::spec::SceneSpec;
 
@@ -128,6 +129,9 @@ fn roughness_makes_slivers_at_the_surface() {
         eprintln!("seed {seed}: triangles with an angle below 5°, surface/interior: smooth {s_surf}/{s_in}, rough {r_surf}/{r_in}");
         assert!(r_surf > s_surf, "seed {seed}: rough {r_surf} surface slivers, smooth {s_surf}");
         assert_eq!(r_in, s_in, "seed {seed}: roughness moves only surface points");
-        assert!(min_angles(&rough).iter().all(|&a| a > 0.0), "seed {seed}: a degenerate or inverted triangle at build");
+        // Angles cannot tell an inverted triangle from an upright one; the signed area can.
+        let (x, y): (Vec<f64>, Vec<f64>) = rough.points.iter().map(|p| (p[0], p[1])).unzip();
+        let inverted = inverted_triangles(&rough.triangles, &x, &y).len();
+        assert_eq!(inverted, 0, "seed {seed}: {inverted} triangles inverted or degenerate at build");
     }
 }
