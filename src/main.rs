@@ -86,6 +86,25 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Rerun a sample of the cached runs with this simulator and compare them with the cache
+    /// bit for bit (see `harness::EQUIVALENT_SIM_HASHES`); non-zero exit on any difference.
+    VerifyCache {
+        /// Case ids, or `all`.
+        #[arg(required = true)]
+        ids: Vec<String>,
+        /// Fidelity of the cached runs to check.
+        #[command(flatten)]
+        fidelity: FidelityArgs,
+        /// Result cache directory.
+        #[arg(long, default_value = "results")]
+        cache: PathBuf,
+        /// Rerun up to this many failed and this many completed runs per case.
+        #[arg(long, default_value_t = 2)]
+        sample: usize,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// Benchmark the hot loop on one core.
     Bench {
         /// Steps per timed repeat.
@@ -627,6 +646,37 @@ fn dispatch(cmd: Command) -> Res<()> {
                 for m in &table.modes {
                     println!("{:>4} {:>4} {:>22.15} {:>22.15}", m.n, m.l, m.kr, m.omega_r_over_c);
                 }
+            }
+        }
+        Command::VerifyCache { ids, fidelity, cache, sample, threads } => {
+            let cases = resolve(&ids)?;
+            let cache = Cache::at(cache);
+            let cfg = RunConfig::new(fidelity.get());
+            let pool = pool(threads)?;
+            let mut bad = 0;
+            println!("{:<14} {:>7} {:>7} {:>7} {:>9}  result", "case", "planned", "cached", "checked", "rerun s");
+            for (case, _) in &cases {
+                let r = pool.install(|| restitution::harness::verify::verify_case(*case, &cfg, &cache, sample));
+                let verdict = if r.mismatches.is_empty() {
+                    "identical".to_string()
+                } else {
+                    format!("{} differ", r.mismatches.len())
+                };
+                println!(
+                    "{:<14} {:>7} {:>7} {:>7} {:>9.1}  {verdict}",
+                    case.id(),
+                    r.planned,
+                    r.cached,
+                    r.checked,
+                    r.rerun_s
+                );
+                for (label, what) in &r.mismatches {
+                    println!("    {label}: {what}");
+                }
+                bad += r.mismatches.len();
+            }
+            if bad > 0 {
+                return Err(format!("{bad} rerun(s) differ from the cache").into());
             }
         }
         Command::Bench { steps, repeats, json } => {

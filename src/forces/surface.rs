@@ -71,6 +71,22 @@
 //! surface; a point cannot get deeper without first crossing that band unless a step moves
 //! it by more than `l_th`.
 //!
+//! ## Folded chains
+//! A soft wall's surface can fold: under a rough hard disk (Ch. 5's wall, k_a/100) it forms
+//! fingers of zero or negative width, whose two sides turn by ≈ 180° at the tip
+//! (`examples/ch5_penetration`). Beside such a finger the nearest spring may be its far side,
+//! which has the disk point on its inner side although the point is outside the wall. Eq 1.15
+//! does not say what happens then; [`FoldRule`] chooses:
+//! - [`FoldRule::Nearest`] (the default, every case): the rule as printed, so the side test
+//!   above stops the run with [`Fault::Penetration`].
+//! - [`FoldRule::Facing`]: the point is a penetration only if it is inside the wall by the
+//!   winding number of the outline ([`inside_chain`]). Otherwise the force comes from the
+//!   nearest, within `l_th`, of the springs that have the point on their outer side (foot inside
+//!   the spring) and of the chain's vertices (a central force from the vertex). A spring leaves
+//!   that set only where its distance equals an end's or is zero, so the potential stays
+//!   continuous. Where the nearest spring faces the point the two rules are the same code path
+//!   and give bit-identical forces.
+//!
 //! ## Candidates
 //! Every disk point passed in is a candidate. The dissertation applies Eq 1.15 to the lower
 //! half of the disk boundary; for a disk above the wall only lower points come within `l_th`
@@ -95,6 +111,7 @@
 //!    grid bit for bit.
 
 use crate::error::{Fault, ParamError};
+use serde::{Deserialize, Serialize};
 
 /// Result of one evaluation of the surface contact.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -118,6 +135,7 @@ pub struct SurfaceContact {
     a0: f64,
     v0: f64,
     l_th: f64,
+    folds: FoldRule,
     /// Largest global index in either set (for the length check of the input slices).
     max_index: usize,
     grid: SegmentGrid,
@@ -125,6 +143,29 @@ pub struct SurfaceContact {
     near: Vec<u32>,
     pairs: Vec<Pair>,
     active: Vec<u32>,
+}
+
+/// What the contact does with a disk point that lies on the inner side of its nearest wall
+/// spring (module docs, "Folded chains").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FoldRule {
+    /// Eq 1.15 as printed: the nearest spring decides, and its inner side is a
+    /// [`Fault::Penetration`]. Every scene before session 7 runs with this rule.
+    #[default]
+    Nearest,
+    /// For chains that fold: the inner side of the nearest spring is a penetration only if
+    /// the point is inside the wall by [`inside_chain`]; beside a fold the force comes from the
+    /// nearest spring within `l_th` that faces the point (none if no spring faces it).
+    Facing,
+}
+
+impl FoldRule {
+    /// Whether this is the default rule (for `skip_serializing_if`, so that scenes that do not
+    /// choose a rule serialise exactly as before the rule existed).
+    pub fn is_nearest(&self) -> bool {
+        *self == FoldRule::Nearest
+    }
 }
 
 /// One active disk point and how its force is distributed.
@@ -401,6 +442,36 @@ impl SegmentGrid {
         }
         best
     }
+
+    /// The springs registered in the cell of (px, py), which include every spring within
+    /// `l_th` of it; empty outside the grid domain.
+    fn cell(&self, px: f64, py: f64) -> &[u32] {
+        if px < self.x0 || px > self.x1 || py < self.y0 || py > self.y1 {
+            return &[];
+        }
+        let c = cell_coord(py, self.y0, self.inv_h, self.ny) * self.nx + cell_coord(px, self.x0, self.inv_h, self.nx);
+        &self.items[self.start[c] as usize..self.start[c + 1] as usize]
+    }
+}
+
+/// Whether (px, py) lies inside the wall below `chain` (positions `q`, interleaved): the
+/// winding number of the closed outline (the chain, closed far below the wall) about the
+/// point, counted as the signed crossings of the chain by the upward vertical ray from it. A
+/// folded chain overlaps itself; a point beside a fold, outside the material, has winding
+/// number 0 even where its nearest spring turns its inner side towards it. O(chain length).
+pub fn inside_chain(px: f64, py: f64, q: &[f64], chain: &[u32]) -> bool {
+    let mut winding = 0i32;
+    for w in chain.windows(2) {
+        let (a, b) = (w[0] as usize, w[1] as usize);
+        let (ax, ay, bx, by) = (q[2 * a], q[2 * a + 1], q[2 * b], q[2 * b + 1]);
+        if (ax <= px) != (bx <= px) {
+            let y = ay + (px - ax) * (by - ay) / (bx - ax);
+            if y > py {
+                winding += if bx > ax { 1 } else { -1 };
+            }
+        }
+    }
+    winding != 0
 }
 
 /// Brute-force reference for the nearest-spring search: the spring `k` (from
@@ -475,6 +546,7 @@ impl SurfaceContact {
             a0,
             v0,
             l_th,
+            folds: FoldRule::Nearest,
             max_index,
             grid: SegmentGrid::default(),
             near: Vec::new(),
@@ -526,52 +598,25 @@ impl SurfaceContact {
         }
         self.grid.build(q, &self.wall_chain, lo, hi);
         let l_th2 = self.l_th * self.l_th;
-        let nseg = self.wall_chain.len() - 1;
         for &pi in &self.near {
             let (px, py) = (q[2 * pi as usize], q[2 * pi as usize + 1]);
             let Some(near) = self.grid.nearest_within(px, py, l_th2) else {
                 continue;
             };
-            let k = near.seg;
-            let seg = &self.grid.segs[k];
-            let (a, b) = (self.wall_chain[k], self.wall_chain[k + 1]);
-            let penetration = Fault::Penetration { point: pi as usize, a: a as usize, b: b as usize };
-            let pair = match near.foot {
-                Foot::Interior(t) => {
-                    let (nx, ny) = seg.normal();
-                    // Signed distance along the outward normal.
-                    let s = (px - seg.ax) * nx + (py - seg.ay) * ny;
-                    if s < 0.0 {
+            let pair = match self.pair_with(q, pi, px, py, near) {
+                Some(pair) => pair,
+                None => {
+                    let (a, b) = (self.wall_chain[near.seg], self.wall_chain[near.seg + 1]);
+                    let penetration = Fault::Penetration { point: pi as usize, a: a as usize, b: b as usize };
+                    if self.folds == FoldRule::Nearest || near.d2 == 0.0 || inside_chain(px, py, q, &self.wall_chain) {
                         self.pairs.clear();
                         return Err(penetration);
                     }
-                    Pair { point: pi, a, b, l: s, nx, ny, wb: t }
-                }
-                Foot::Start | Foot::End => {
-                    let at_start = near.foot == Foot::Start;
-                    let (vx, vy) = if at_start { (seg.ax, seg.ay) } else { (seg.ax + seg.dx, seg.ay + seg.dy) };
-                    let l = near.d2.sqrt();
-                    if l == 0.0 {
-                        self.pairs.clear();
-                        return Err(penetration);
+                    // Beside a fold of the chain, outside the wall: the nearest spring that faces the point.
+                    match self.facing_pair(pi, px, py, l_th2) {
+                        Some(pair) => pair,
+                        None => continue,
                     }
-                    let (rx, ry) = (px - vx, py - vy);
-                    // Side test at an inner vertex: the vertex normal is the sum of the two
-                    // spring normals; below it the point is under a valley, inside the wall.
-                    // No test at the two ends of the chain (the wall's top corners).
-                    let other = if at_start { k.checked_sub(1) } else { Some(k + 1).filter(|&j| j < nseg) };
-                    if let Some(j) = other {
-                        let (n1x, n1y) = seg.normal();
-                        // The neighbour may lie outside the grid domain: rebuild it here.
-                        let (c, d) = (self.wall_chain[j] as usize, self.wall_chain[j + 1] as usize);
-                        let (n2x, n2y) = Seg::new(q[2 * c], q[2 * c + 1], q[2 * d], q[2 * d + 1]).normal();
-                        if rx * (n1x + n2x) + ry * (n1y + n2y) <= 0.0 {
-                            self.pairs.clear();
-                            return Err(penetration);
-                        }
-                    }
-                    let wb = if at_start { 0.0 } else { 1.0 };
-                    Pair { point: pi, a, b, l, nx: rx / l, ny: ry / l, wb }
                 }
             };
             self.pairs.push(pair);
@@ -601,11 +646,101 @@ impl SurfaceContact {
         Ok(sum)
     }
 
+    /// The pair of disk point `pi` at (px, py) with the spring found in `near`, or `None` if
+    /// the point lies on the spring's inner side (module docs, "Penetration"): below it with
+    /// the foot inside, below the vertex normal at an inner vertex, or exactly on a vertex.
+    fn pair_with(&self, q: &[f64], pi: u32, px: f64, py: f64, near: Nearest) -> Option<Pair> {
+        let k = near.seg;
+        let seg = &self.grid.segs[k];
+        let (a, b) = (self.wall_chain[k], self.wall_chain[k + 1]);
+        let nseg = self.wall_chain.len() - 1;
+        match near.foot {
+            Foot::Interior(t) => {
+                let (nx, ny) = seg.normal();
+                // Signed distance along the outward normal.
+                let s = (px - seg.ax) * nx + (py - seg.ay) * ny;
+                (s >= 0.0).then_some(Pair { point: pi, a, b, l: s, nx, ny, wb: t })
+            }
+            Foot::Start | Foot::End => {
+                let at_start = near.foot == Foot::Start;
+                let (vx, vy) = if at_start { (seg.ax, seg.ay) } else { (seg.ax + seg.dx, seg.ay + seg.dy) };
+                let l = near.d2.sqrt();
+                if l == 0.0 {
+                    return None;
+                }
+                let (rx, ry) = (px - vx, py - vy);
+                // Side test at an inner vertex: the vertex normal is the sum of the two
+                // spring normals; below it the point is under a valley, inside the wall.
+                // No test at the two ends of the chain (the wall's top corners).
+                let other = if at_start { k.checked_sub(1) } else { Some(k + 1).filter(|&j| j < nseg) };
+                if let Some(j) = other {
+                    let (n1x, n1y) = seg.normal();
+                    // The neighbour may lie outside the grid domain: rebuild it here.
+                    let (c, d) = (self.wall_chain[j] as usize, self.wall_chain[j + 1] as usize);
+                    let (n2x, n2y) = Seg::new(q[2 * c], q[2 * c + 1], q[2 * d], q[2 * d + 1]).normal();
+                    if rx * (n1x + n2x) + ry * (n1y + n2y) <= 0.0 {
+                        return None;
+                    }
+                }
+                let wb = if at_start { 0.0 } else { 1.0 };
+                Some(Pair { point: pi, a, b, l, nx: rx / l, ny: ry / l, wb })
+            }
+        }
+    }
+
+    /// [`FoldRule::Facing`] beside a fold: the nearest within `l_th` of the springs that have
+    /// the point on their outer side (foot inside the spring) and of the chain's vertices
+    /// (a central force, whatever the side), or `None` if there is none. Keeping every vertex
+    /// makes the potential continuous: a spring leaves the set only where its distance equals
+    /// that of one of its ends (the edge of its strip) or is zero. Ties to the lower spring index.
+    fn facing_pair(&self, pi: u32, px: f64, py: f64, l_th2: f64) -> Option<Pair> {
+        let mut best: Option<(f64, Pair)> = None;
+        let mut offer = |d2: f64, pair: Pair| {
+            if d2 <= l_th2 && best.as_ref().is_none_or(|(bd2, _)| d2 < *bd2) {
+                best = Some((d2, pair));
+            }
+        };
+        for &k in self.grid.cell(px, py) {
+            let seg = &self.grid.segs[k as usize];
+            let (a, b) = (self.wall_chain[k as usize], self.wall_chain[k as usize + 1]);
+            let (d2, foot) = seg.project(px, py);
+            if let Foot::Interior(t) = foot {
+                let (nx, ny) = seg.normal();
+                let s = (px - seg.ax) * nx + (py - seg.ay) * ny;
+                if s >= 0.0 {
+                    offer(d2, Pair { point: pi, a, b, l: s, nx, ny, wb: t });
+                    continue;
+                }
+            }
+            // Both ends as points (only the nearer one can win for Start/End feet).
+            for (vx, vy, wb) in [(seg.ax, seg.ay, 0.0), (seg.ax + seg.dx, seg.ay + seg.dy, 1.0)] {
+                let (rx, ry) = (px - vx, py - vy);
+                let d2 = rx * rx + ry * ry;
+                if d2 > 0.0 {
+                    let l = d2.sqrt();
+                    offer(d2, Pair { point: pi, a, b, l, nx: rx / l, ny: ry / l, wb });
+                }
+            }
+        }
+        best.map(|(_, pair)| pair)
+    }
+
     /// Global indices of the disk points that were in contact (`l_s ≤ l_th`) at the last
     /// call of [`add_forces`](Self::add_forces), in the order of `disk_points`; empty after
     /// an error.
     pub fn active(&self) -> &[u32] {
         &self.active
+    }
+
+    /// The same contact with the rule for folded chains `folds` (default [`FoldRule::Nearest`]).
+    pub fn with_folds(mut self, folds: FoldRule) -> Self {
+        self.folds = folds;
+        self
+    }
+
+    /// The rule for folded chains.
+    pub fn folds(&self) -> FoldRule {
+        self.folds
     }
 
     /// Decay rate a0 of Eq 1.15, in 1/R.
@@ -961,6 +1096,92 @@ mod tests {
     }
 
     /// A rough left→right chain with strictly increasing x.
+    /// A chain with a crossed (negative-width) finger at x ≈ 0.2, as the soft wall of Ch. 5
+    /// forms under a rough disk (examples/ch5_penetration): the rising side at x = 0.2, the
+    /// falling side at x = 0.199, so that left of the finger the falling side is the nearer
+    /// spring and turns its inner side towards the point.
+    fn crossed_finger() -> Vec<[f64; 2]> {
+        vec![[0.0, 0.0], [0.1, 0.0], [0.2, 0.0], [0.2, 0.1], [0.199, -0.01], [0.3, 0.0], [0.4, 0.0]]
+    }
+
+    fn with_folds(chain: &[[f64; 2]], disk: &[[f64; 2]], folds: FoldRule) -> Setup {
+        let mut s = setup(chain, disk, LTH);
+        s.contact = s.contact.clone().with_folds(folds);
+        s
+    }
+
+    #[test]
+    fn crossed_finger_faults_with_nearest_and_repels_with_facing() {
+        let chain = crossed_finger();
+        let p = [0.17, 0.05];
+        let q = crate::integrate::interleave(
+            &chain.iter().map(|c| c[0]).collect::<Vec<_>>(),
+            &chain.iter().map(|c| c[1]).collect::<Vec<_>>(),
+        );
+        assert!(!inside_chain(p[0], p[1], &q, &(0..chain.len() as u32).collect::<Vec<_>>()));
+        let err = with_folds(&chain, &[p], FoldRule::Nearest).eval().unwrap_err();
+        assert_eq!(err, Fault::Penetration { point: 7, a: 3, b: 4 });
+        let (sum, fx, fy) = with_folds(&chain, &[p], FoldRule::Facing).eval().unwrap();
+        assert_eq!(sum.active, 1);
+        // From the rising side (x = 0.2, 0.03 away): along −x, of magnitude a0 V0 exp(−a0 l).
+        let expect = A0 * V0 * (-A0 * 0.03f64).exp();
+        assert!(fx[7] < 0.0 && ((-fx[7] - expect) / expect).abs() < 1e-9, "fx {} vs {}", fx[7], -expect);
+        assert!(fy[7].abs() < 1e-3 * expect);
+    }
+
+    #[test]
+    fn facing_still_reports_a_point_inside_the_wall() {
+        // Below a flat chain: inside by the winding number, a penetration under either rule.
+        for folds in [FoldRule::Nearest, FoldRule::Facing] {
+            let err = with_folds(&flat_chain(11), &[[0.33, -0.01]], folds).eval().unwrap_err();
+            assert!(matches!(err, Fault::Penetration { point: 11, .. }), "{folds:?}: {err:?}");
+        }
+    }
+
+    #[test]
+    fn inside_chain_by_winding_number() {
+        let chain = flat_chain(11);
+        let (x, y): (Vec<f64>, Vec<f64>) = chain.iter().map(|c| (c[0], c[1])).unzip();
+        let q = crate::integrate::interleave(&x, &y);
+        let idx: Vec<u32> = (0..11).collect();
+        assert!(inside_chain(0.33, -0.01, &q, &idx));
+        assert!(!inside_chain(0.33, 0.01, &q, &idx));
+        assert!(!inside_chain(1.5, -0.01, &q, &idx), "beside the wall");
+        // An overhang (the chain runs back to the left above the point and then right again):
+        // under the overhang, above the lower surface, is outside; below the lower surface, inside.
+        let over = [[0.0, 0.0], [0.3, 0.0], [0.3, 0.2], [0.1, 0.2], [0.1, 0.3], [0.5, 0.3]];
+        let (x, y): (Vec<f64>, Vec<f64>) = over.iter().map(|c| (c[0], c[1])).unzip();
+        let q = crate::integrate::interleave(&x, &y);
+        let idx: Vec<u32> = (0..over.len() as u32).collect();
+        assert!(!inside_chain(0.2, 0.1, &q, &idx), "under the overhang");
+        assert!(inside_chain(0.2, 0.25, &q, &idx), "inside the overhang");
+        assert!(inside_chain(0.2, -0.1, &q, &idx), "below the lower surface");
+    }
+
+    #[test]
+    fn facing_potential_is_continuous_past_a_crossed_finger() {
+        // Down a vertical line left of the finger, past its tip, and along a horizontal
+        // line towards it: the energy changes by at most a0 × step relative per step (no jumps).
+        let chain = crossed_finger();
+        let path: Vec<[f64; 2]> = (0..=1000)
+            .map(|i| [0.17, 0.16 - 1.2e-4 * i as f64])
+            .chain((1..=1000).map(|i| [0.17 + 2.0e-5 * i as f64, 0.04]))
+            .collect();
+        let mut last: Option<f64> = None;
+        for p in path {
+            let (sum, _, _) = with_folds(&chain, &[p], FoldRule::Facing).eval().unwrap();
+            let e = sum.energy;
+            if let Some(l) = last {
+                let (hi, lo) = (e.max(l), e.min(l));
+                // exp(a0 × 1.2e-4) = 1.037: allow 5 %, and the truncation step at l_th
+                // (V0 exp(−a0 l_th) = 4.6e−5 m c², module docs) as an absolute change.
+                let step = 1.01 * V0 * (-A0 * LTH).exp();
+                assert!(hi - lo <= step || hi / lo < 1.05, "jump {l:e} -> {e:e} at {p:?}");
+            }
+            last = Some(e);
+        }
+    }
+
     fn rough_chain() -> impl Strategy<Value = Vec<[f64; 2]>> {
         (2usize..60, 0.01f64..0.1, 0.0f64..0.05).prop_flat_map(|(n, h, rough)| {
             prop::collection::vec((-0.3f64..0.3, -1.0f64..1.0), n).prop_map(move |v| {
@@ -1003,6 +1224,31 @@ mod tests {
             prop_assert!((fd[1] - sum.force_on_disk[1]).abs() <= 1e-12 * scale);
             let active = (n..n + disk.len()).filter(|&i| fx[i] != 0.0 || fy[i] != 0.0).count();
             prop_assert_eq!(active, sum.active);
+        }
+
+        /// Where Eq 1.15's nearest-spring rule does not fault, [`FoldRule::Facing`] gives
+        /// bit-identical forces and energy: it differs only beside folds.
+        #[test]
+        fn facing_equals_nearest_where_nearest_holds(
+            chain in rough_chain(),
+            pts in prop::collection::vec((0.0f64..1.0, -0.02f64..0.06), 1..40),
+        ) {
+            let (x0, x1) = (chain[0][0], chain[chain.len() - 1][0]);
+            let disk: Vec<[f64; 2]> = pts
+                .iter()
+                .map(|&(u, dy)| {
+                    let x = x0 + u * (x1 - x0);
+                    [x, surface_y(&chain, x) + dy]
+                })
+                .collect();
+            let nearest = with_folds(&chain, &disk, FoldRule::Nearest).eval();
+            let facing = with_folds(&chain, &disk, FoldRule::Facing).eval();
+            match nearest {
+                Ok(r) => prop_assert_eq!(facing.unwrap(), r),
+                // On a chain that is a graph y(x) the nearest spring turns its inner side only to
+                // points below the chain: inside the wall, the same penetration under both rules.
+                Err(e) => prop_assert_eq!(facing.unwrap_err(), e),
+            }
         }
 
         /// The grid finds the same nearest spring, at the same distance, as brute force,

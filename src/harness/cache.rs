@@ -109,15 +109,14 @@ impl Cache {
 
     /// The key of a run.
     pub fn key(id: &str, cfg: &RunConfig, spec: &RunSpec) -> String {
+        Self::key_with(super::SIM_HASH, id, cfg, spec)
+    }
+
+    /// The key a run would have under the simulator hash `sim_hash`.
+    pub fn key_with(sim_hash: &str, id: &str, cfg: &RunConfig, spec: &RunSpec) -> String {
         let job = serde_json::to_string(&spec.job).expect("jobs serialise");
         let seed = cfg.seed.to_string();
-        fnv_hex(&[
-            super::SIM_HASH.as_bytes(),
-            id.as_bytes(),
-            cfg.fidelity.name().as_bytes(),
-            seed.as_bytes(),
-            job.as_bytes(),
-        ])
+        fnv_hex(&[sim_hash.as_bytes(), id.as_bytes(), cfg.fidelity.name().as_bytes(), seed.as_bytes(), job.as_bytes()])
     }
 
     fn run_path(&self, id: &str, cfg: &RunConfig, label: &str) -> Option<PathBuf> {
@@ -126,12 +125,15 @@ impl Cache {
         })
     }
 
-    /// The cached record of a run if its key matches.
+    /// The cached record of a run if its key matches under [`super::SIM_HASH`] or under one
+    /// of the [`super::EQUIVALENT_SIM_HASHES`] (with which it is recorded).
     pub fn lookup(&self, id: &str, cfg: &RunConfig, spec: &RunSpec) -> Option<RunRecord> {
         let path = self.run_path(id, cfg, &spec.label)?;
         let text = std::fs::read_to_string(path).ok()?;
         let rec: RunRecord = serde_json::from_str(&text).ok()?;
-        (rec.key == Self::key(id, cfg, spec)).then_some(rec)
+        let accepted = std::iter::once(super::SIM_HASH).chain(super::EQUIVALENT_SIM_HASHES.iter().map(|(h, _)| *h));
+        let valid = accepted.into_iter().any(|h| h == rec.sim_hash && rec.key == Self::key_with(h, id, cfg, spec));
+        valid.then_some(rec)
     }
 
     /// Returns the run from the cache, or runs it (on the calling thread) and stores it.

@@ -46,8 +46,40 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   make every scene ≈ 6–7× slower relative to its material. Tested in session 5 by running Ch. 4's \
                   scene at lower normal speeds (examples/ch4_speed_scan, 12 samples): the e plateau is 0.69 at \
                   0.1 c, 0.81 at 0.07 c (the text's 0.8), 0.90 at 0.05 c, but β on 2.5 ≤ cot γ ≤ 6.7 only rises \
-                  from ≈ −0.1 to ≈ 0.1 (the text's β0 = 0.56): a speed factor ≈ 1.4 explains e, not β.",
+                  from ≈ −0.1 to ≈ 0.1 (the text's β0 = 0.56): a speed factor ≈ 1.4 explains e, not β. Tested in \
+                  session 7 on Ch. 5's soft wall (examples/ch5_stiffness_probe, 4 lattices per angle, velocity \
+                  Verlet at 10⁻³/√F R/c): with every spring constant ×F = 24.3 (E → 9.5·10³, the text's number) and \
+                  the contact's FoldRule::Facing, every impact completes and mean e over Ψ₁ = 0.5, 1, 2, 3, 4.5, 6, \
+                  8 is 0.66, 0.68, 0.80, 0.95, 1.01, 1.00, 0.99 (single impacts up to 1.24), μ is 0.17, 0.24, \
+                  0.40, 0.34, 0.33, 0.33, 0.33: e rising to about 1 near Ψ₁ = 4.5–6 and a μ peak at small Ψ₁, as in \
+                  Figs 5.2 and 5.4. At F = 1 the same scene sinks the disk 1.4–1.8 R into the 2 R wall (e ≈ 0.24, \
+                  contact ≈ 140 R/c). So Ch. 5 supports the stiffer reading, while Ch. 4's e plateau (0.81 at \
+                  0.07 c) asked for a factor of only ≈ 2 in stiffness; the cases keep the bond-length reading.",
         affects: &["fig4_03", "fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+    },
+    Discrepancy {
+        id: "eq1_15_folded_surface",
+        origin: "simulator",
+        source: "Ch. 1.3 Eq 1.15 and Ch. 5.1 (\"l_s is the distance between each surface mass point of the disk and \
+                 the nearest surface spring of the wall\")",
+        issue: "The soft wall of Ch. 5 folds: under the rough hard disk its surface forms zero- or negative-width \
+                fingers (turning angles of 179–180° between surface springs; 37 folded wall triangles 8 R/c into \
+                the impact at Ψ₁ = 3, examples/ch5_penetration). Beside such a finger the nearest spring can be \
+                the finger's far side, which turns its inner side to a disk point that is outside the wall: Eq 1.15 \
+                then pulls the point into the fold, and the side test reports a penetration that never happened \
+                (the point's signed distance was −0.042 R for the 40 steps before the stop, with no crossing).",
+        reading: "Eq 1.15 as printed is the default everywhere (forces::FoldRule::Nearest): every case runs with it, \
+                  and fig5_02's soft-wall probe still stops with Fault::Penetration. FoldRule::Facing is the \
+                  alternative for folding walls: a point on the inner side of its nearest spring is a penetration \
+                  only if the winding number of the wall outline says it is inside the wall \
+                  (forces::surface::inside_chain); beside a fold the force comes from the nearest spring that faces \
+                  it or the nearest chain vertex (a central force), which keeps the potential continuous. Where the \
+                  printed rule does not fault the two rules give bit-identical forces (property test). With Facing \
+                  and the crate's stiffness reading the soft-wall impacts at 0.1 c complete only at small Ψ₁ \
+                  (0.5, 1), with the disk sunk 1.4–1.8 R into the 2 R wall and e ≈ 0.24; at Ψ₁ = 3 and 6 a disk \
+                  point does get inside the wall (at Ψ₁ = 3 after sliding 7 R, to the wall's fixed end). With the \
+                  stiffer reading every impact tried completes (random_lattice_ka_units).",
+        affects: &["fig5_02", "fig5_04", "fig5_07"],
     },
     Discrepancy {
         id: "ch3_time_step",

@@ -24,6 +24,7 @@ pub mod predicate;
 pub mod reference;
 pub mod stats;
 pub mod verdict;
+pub mod verify;
 
 pub use cache::{Cache, RunRecord};
 pub use discrepancy::Discrepancy;
@@ -41,6 +42,25 @@ use std::time::Instant;
 /// A hash of the simulator's source (everything under `src/` that can change a run), set
 /// by `build.rs`; part of every cache key.
 pub const SIM_HASH: &str = env!("RESTITUTION_SIM_HASH");
+
+/// Earlier simulator hashes whose every run the current simulator reproduces bit for bit,
+/// each with the change that separates it from its successor and how that was checked. A
+/// cached run keyed with one of them is used as if it had been keyed with [`SIM_HASH`].
+///
+/// An entry belongs here only when the change cannot alter any job that the older simulator
+/// could be given: a new option whose default keeps the old code path (and whose default is
+/// left out of the job's JSON, so the old jobs serialise unchanged), or a refactor of that
+/// path that performs the same floating-point operations in the same order. Anything else
+/// must change the hash and rerun. `restitution verify-cache` reruns a sample of the cached
+/// runs and compares them with the cache bit for bit; run it after adding an entry.
+pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[(
+    "37f86177bcf47e63",
+    "session 7: forces::surface::FoldRule added (default `nearest` = Eq 1.15 as before, \
+     left out of the scene JSON); the nearest-spring classification moved into \
+     SurfaceContact::pair_with with the same operations. Checked by the property test \
+     facing_equals_nearest_where_nearest_holds and by `restitution verify-cache` over every \
+     case with cached runs.",
+)];
 
 /// The rustc that built this binary (for the provenance footer).
 pub const RUSTC_VERSION: &str = env!("RESTITUTION_RUSTC_VERSION");

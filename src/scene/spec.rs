@@ -13,7 +13,7 @@
 use super::sim::{Body, Checks, Sim};
 use super::StiffnessUnit;
 use crate::error::{ParamError, SimError};
-use crate::forces::{BodyForce, DashpotMode, Model, PotentialWall, SpringLaw, Springs, SurfaceContact};
+use crate::forces::{BodyForce, DashpotMode, FoldRule, Model, PotentialWall, SpringLaw, Springs, SurfaceContact};
 use crate::initial;
 use crate::integrate::{Method, State};
 use crate::lattice::{self, BondClass, DiskOptions, Interior, Lattice, Roughness, RoughnessMode};
@@ -243,6 +243,10 @@ pub enum InteractionSpec {
         /// Threshold l_th, R; default the disk's mean natural bond length (Ch. 1.3).
         #[serde(default)]
         l_th: Option<f64>,
+        /// What a point on the inner side of its nearest spring means: `nearest` (default,
+        /// Eq 1.15 as printed: a penetration) or `facing` (for soft walls whose surface folds).
+        #[serde(default, skip_serializing_if = "FoldRule::is_nearest")]
+        folds: FoldRule,
     },
     /// Uniform gravity g on every point of a body (force m g per point).
     Gravity {
@@ -363,7 +367,7 @@ impl SceneSpec {
                     positive(&p("v0"), *v0)?;
                     finite(&p("y_wall"), *y_wall)?;
                 }
-                InteractionSpec::SurfaceContact { disk, wall, a0, v0, l_th } => {
+                InteractionSpec::SurfaceContact { disk, wall, a0, v0, l_th, .. } => {
                     named("disk", disk)?;
                     named("wall", wall)?;
                     check(&p("wall"), disk != wall, || "disk and wall must be different bodies".into())?;
@@ -508,11 +512,12 @@ impl SceneSpec {
                     }
                     model.walls.push(PotentialWall { a0: *a0, v0: *v0, y_wall: *y_wall, points: pts });
                 }
-                InteractionSpec::SurfaceContact { disk, wall, a0, v0, l_th } => {
+                InteractionSpec::SurfaceContact { disk, wall, a0, v0, l_th, folds } => {
                     let (d, w) = (body(disk), body(wall));
                     let l = l_th.unwrap_or(d.spacing);
                     let c = SurfaceContact::new(d.boundary.clone(), w.top.clone(), *a0, *v0, l)
-                        .map_err(|e| ParamError::new(format!("interactions[{k}].{}", e.name), e.reason))?;
+                        .map_err(|e| ParamError::new(format!("interactions[{k}].{}", e.name), e.reason))?
+                        .with_folds(*folds);
                     model.contacts.push(c);
                 }
                 InteractionSpec::Gravity { body: name, g } => {
