@@ -4,7 +4,7 @@
 //! the others named by the issue live in cases, where their numbers are judged:
 //!
 //! * the soft wall's penetration at 0.1c (Ch. 5): `fig5_02`'s probe runs and its entry
-//!   `soft_runs_completing`;
+//!   `soft_runs_completing`; its cause, the folding of the wall's surface, is tested here;
 //! * the triangular disk that slips (Ch. 4.3, "β takes negative values in all range"): `fig4_06`'s
 //!   entries `beta_triangular_negative`, `triangular_orientation`;
 //! * the elastic models' mismatch with quasi-static theory at low speed (Ch. 2.2.1): `fig2_03`
@@ -15,12 +15,13 @@
 //! roughness makes at the surface of a random disk.
 
 use restitution::error::{Fault, SimError};
+use restitution::forces::FoldRule;
 use restitution::harness::Job;
 use restitution::integrate::Method;
 use restitution::lattice::{random_disk_with, DiskOptions, Lattice, Roughness, Sampling};
 use restitution::measure::inverted_triangles;
 use restitution::scene::presets;
-use restitution::scene::spec::SceneSpec;
+use restitution::scene::spec::{InteractionSpec, SceneSpec};
 
 /// Model A (R = 20 d0, a0 R = 500, θ = 0) at `v`, Forest–Ruth at 5·10⁻³ √(m/κ) = 2.5·10⁻⁴ R/c.
 fn model_a(v: f64) -> SceneSpec {
@@ -134,4 +135,38 @@ fn roughness_makes_slivers_at_the_surface() {
         let inverted = inverted_triangles(&rough.triangles, &x, &y).len();
         assert_eq!(inverted, 0, "seed {seed}: {inverted} triangles inverted or degenerate at build");
     }
+}
+
+/// Ch. 5's soft-wall scene (fig5_02: 800 + 4000 points, wall k_a/100, 0.1 c) at Ψ₁ = 3 with
+/// every spring constant ×24.3 (E ≈ 9.5·10³, examples/ch5_stiffness_probe), velocity Verlet at
+/// 10⁻³/√24.3 R/c, under the contact rule `folds`.
+fn ch5_stiff(folds: FoldRule) -> SceneSpec {
+    let f = 24.3f64;
+    let mut s = presets::oblique_ch5(3.0f64.atan(), 0.1, 800, 4000, 0.01, 0.03, 1000);
+    s.integrator = Method::VelocityVerlet;
+    s.dt = 1e-3 / f.sqrt();
+    for b in &mut s.bodies {
+        b.springs.nearest.ka *= f;
+        b.springs.nearest.kb *= f;
+    }
+    for it in &mut s.interactions {
+        if let InteractionSpec::SurfaceContact { folds: r, .. } = it {
+            *r = folds;
+        }
+    }
+    s
+}
+
+/// The soft wall's surface folds under the rough disk (examples/ch5_penetration): Eq 1.15's
+/// nearest-spring rule then meets a spring that turns its inner side to a point outside the
+/// wall and stops the run with a penetration; the fold-aware rule completes the same impact,
+/// conserving energy, with e near 1 (Fig. 5.2's range at this Ψ₁).
+#[test]
+fn soft_wall_folds_nearest_rule_stops_facing_rule_completes() {
+    let (f, t) = fault(&ch5_stiff(FoldRule::Nearest)).expect("the printed rule stops");
+    assert!(matches!(f, Fault::Penetration { .. }), "{f:?}");
+    assert!(t < 20.0, "stops during the contact, at t = {t}");
+    let (o, _) = Job::impact(ch5_stiff(FoldRule::Facing)).run().expect("the fold-aware rule completes");
+    assert!(o["energy_error"] < 1e-3, "energy error {}", o["energy_error"]);
+    assert!(o["e"] > 0.7 && o["e"] < 1.3, "e = {}", o["e"]);
 }

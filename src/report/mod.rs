@@ -338,6 +338,13 @@ pub fn write(
         "- simulator hash `{}` (cache key component, see `src/harness/cache.rs`)",
         crate::harness::SIM_HASH
     );
+    for (hash, why) in crate::harness::EQUIVALENT_SIM_HASHES {
+        let _ = writeln!(
+            w,
+            "- runs cached under the earlier simulator hash `{hash}` are used as equivalent (checked with \
+             `restitution verify-cache`): {why}"
+        );
+    }
     let _ = writeln!(w, "- {}", crate::harness::RUSTC_VERSION);
     let _ = writeln!(w, "- generated {} by `{command}`", today());
     let _ = writeln!(w, "- rerun one case: `cargo run --release -- run <id> --{}` (e.g. `run fig2_05`); all: `cargo run --release -- report --{}`", cfg.fidelity, cfg.fidelity);
