@@ -14,7 +14,7 @@ use restitution::error::Fault;
 use restitution::forces::FoldRule;
 use restitution::integrate::{deinterleave, Method};
 use restitution::measure::inverted_triangles;
-use restitution::scene::{presets, InteractionSpec};
+use restitution::scene::presets;
 use std::collections::VecDeque;
 
 /// Signed distance of p from the line a→b, positive on the left (outside for a chain running +x).
@@ -49,11 +49,7 @@ fn main() {
     spec.integrator = Method::VelocityVerlet;
     spec.dt = dt;
     if num(8, 0.0) != 0.0 {
-        for it in &mut spec.interactions {
-            if let InteractionSpec::SurfaceContact { folds, .. } = it {
-                *folds = FoldRule::Facing;
-            }
-        }
+        spec = presets::with_folds(spec, FoldRule::Facing);
     }
     let t_max = spec.stop.t_max;
     let mut sim = spec.build().unwrap_or_else(|e| panic!("scene: {e}"));

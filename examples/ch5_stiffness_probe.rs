@@ -11,7 +11,7 @@
 
 use restitution::forces::FoldRule;
 use restitution::integrate::Method;
-use restitution::scene::{presets, run_impact, InteractionSpec, RunOptions};
+use restitution::scene::{presets, run_impact, RunOptions};
 
 fn main() {
     let a: Vec<String> = std::env::args().skip(1).collect();
@@ -37,16 +37,8 @@ fn main() {
             for seed in 1000..1000 + seeds {
                 let mut spec = presets::oblique_ch5(p.atan(), 0.1, 800, 4000, 0.01, 0.03, seed);
                 spec.integrator = Method::VelocityVerlet;
-                spec.dt = 1e-3 / factor.sqrt();
-                for b in &mut spec.bodies {
-                    b.springs.nearest.ka *= factor;
-                    b.springs.nearest.kb *= factor;
-                }
-                for it in &mut spec.interactions {
-                    if let InteractionSpec::SurfaceContact { folds, .. } = it {
-                        *folds = rule;
-                    }
-                }
+                spec.dt = 1e-3;
+                let spec = presets::with_folds(presets::stiffened(spec, factor), rule);
                 let start = std::time::Instant::now();
                 let out = spec.build().map_err(|e| e.to_string()).and_then(|mut sim| {
                     let rec =

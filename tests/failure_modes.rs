@@ -21,7 +21,7 @@ use restitution::integrate::Method;
 use restitution::lattice::{random_disk_with, DiskOptions, Lattice, Roughness, Sampling};
 use restitution::measure::inverted_triangles;
 use restitution::scene::presets;
-use restitution::scene::spec::{InteractionSpec, SceneSpec};
+use restitution::scene::spec::SceneSpec;
 
 /// Model A (R = 20 d0, a0 R = 500, θ = 0) at `v`, Forest–Ruth at 5·10⁻³ √(m/κ) = 2.5·10⁻⁴ R/c.
 fn model_a(v: f64) -> SceneSpec {
@@ -141,20 +141,10 @@ fn roughness_makes_slivers_at_the_surface() {
 /// every spring constant ×24.3 (E ≈ 9.5·10³, examples/ch5_stiffness_probe), velocity Verlet at
 /// 10⁻³/√24.3 R/c, under the contact rule `folds`.
 fn ch5_stiff(folds: FoldRule) -> SceneSpec {
-    let f = 24.3f64;
     let mut s = presets::oblique_ch5(3.0f64.atan(), 0.1, 800, 4000, 0.01, 0.03, 1000);
     s.integrator = Method::VelocityVerlet;
-    s.dt = 1e-3 / f.sqrt();
-    for b in &mut s.bodies {
-        b.springs.nearest.ka *= f;
-        b.springs.nearest.kb *= f;
-    }
-    for it in &mut s.interactions {
-        if let InteractionSpec::SurfaceContact { folds: r, .. } = it {
-            *r = folds;
-        }
-    }
-    s
+    s.dt = 1e-3;
+    presets::with_folds(presets::stiffened(s, 24.3), folds)
 }
 
 /// The soft wall's surface folds under the rough disk (examples/ch5_penetration): Eq 1.15's

@@ -835,6 +835,22 @@ mod tests {
         a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0])
     }
 
+    /// Points at fractions u of the chain's x range, dy above (or below) its surface.
+    fn over_chain(chain: &[[f64; 2]], pts: &[(f64, f64)]) -> Vec<[f64; 2]> {
+        let (x0, x1) = (chain[0][0], chain[chain.len() - 1][0]);
+        pts.iter()
+            .map(|&(u, dy)| {
+                let x = x0 + u * (x1 - x0);
+                [x, surface_y(chain, x) + dy]
+            })
+            .collect()
+    }
+
+    /// A chain's positions interleaved, and its indices 0..n (for [`inside_chain`]).
+    fn chain_q(chain: &[[f64; 2]]) -> (Vec<f64>, Vec<u32>) {
+        (chain.iter().flatten().copied().collect(), (0..chain.len() as u32).collect())
+    }
+
     /// |Σ F| / Σ |F| and |Σ r × F| / Σ |r||F| over all points.
     fn conservation(x: &[f64], y: &[f64], fx: &[f64], fy: &[f64]) -> (f64, f64) {
         let (mut sx, mut sy, mut sf, mut tq, mut st) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -1114,11 +1130,8 @@ mod tests {
     fn crossed_finger_faults_with_nearest_and_repels_with_facing() {
         let chain = crossed_finger();
         let p = [0.17, 0.05];
-        let q = crate::integrate::interleave(
-            &chain.iter().map(|c| c[0]).collect::<Vec<_>>(),
-            &chain.iter().map(|c| c[1]).collect::<Vec<_>>(),
-        );
-        assert!(!inside_chain(p[0], p[1], &q, &(0..chain.len() as u32).collect::<Vec<_>>()));
+        let (q, idx) = chain_q(&chain);
+        assert!(!inside_chain(p[0], p[1], &q, &idx));
         let err = with_folds(&chain, &[p], FoldRule::Nearest).eval().unwrap_err();
         assert_eq!(err, Fault::Penetration { point: 7, a: 3, b: 4 });
         let (sum, fx, fy) = with_folds(&chain, &[p], FoldRule::Facing).eval().unwrap();
@@ -1140,19 +1153,14 @@ mod tests {
 
     #[test]
     fn inside_chain_by_winding_number() {
-        let chain = flat_chain(11);
-        let (x, y): (Vec<f64>, Vec<f64>) = chain.iter().map(|c| (c[0], c[1])).unzip();
-        let q = crate::integrate::interleave(&x, &y);
-        let idx: Vec<u32> = (0..11).collect();
+        let (q, idx) = chain_q(&flat_chain(11));
         assert!(inside_chain(0.33, -0.01, &q, &idx));
         assert!(!inside_chain(0.33, 0.01, &q, &idx));
         assert!(!inside_chain(1.5, -0.01, &q, &idx), "beside the wall");
         // An overhang (the chain runs back to the left above the point and then right again):
         // under the overhang, above the lower surface, is outside; below the lower surface, inside.
         let over = [[0.0, 0.0], [0.3, 0.0], [0.3, 0.2], [0.1, 0.2], [0.1, 0.3], [0.5, 0.3]];
-        let (x, y): (Vec<f64>, Vec<f64>) = over.iter().map(|c| (c[0], c[1])).unzip();
-        let q = crate::integrate::interleave(&x, &y);
-        let idx: Vec<u32> = (0..over.len() as u32).collect();
+        let (q, idx) = chain_q(&over);
         assert!(!inside_chain(0.2, 0.1, &q, &idx), "under the overhang");
         assert!(inside_chain(0.2, 0.25, &q, &idx), "inside the overhang");
         assert!(inside_chain(0.2, -0.1, &q, &idx), "below the lower surface");
@@ -1201,14 +1209,7 @@ mod tests {
             pts in prop::collection::vec((0.0f64..1.0, 1e-4f64..0.06), 1..40),
             shift in (-5.0f64..5.0, -5.0f64..5.0),
         ) {
-            let (x0, x1) = (chain[0][0], chain[chain.len() - 1][0]);
-            let disk: Vec<[f64; 2]> = pts
-                .iter()
-                .map(|&(u, dy)| {
-                    let x = x0 + u * (x1 - x0);
-                    [x, surface_y(&chain, x) + dy]
-                })
-                .collect();
+            let disk = over_chain(&chain, &pts);
             // Move everything away from the origin so that the torque test is not trivial.
             let chain: Vec<[f64; 2]> = chain.iter().map(|p| [p[0] + shift.0, p[1] + shift.1]).collect();
             let disk: Vec<[f64; 2]> = disk.iter().map(|p| [p[0] + shift.0, p[1] + shift.1]).collect();
@@ -1233,14 +1234,7 @@ mod tests {
             chain in rough_chain(),
             pts in prop::collection::vec((0.0f64..1.0, -0.02f64..0.06), 1..40),
         ) {
-            let (x0, x1) = (chain[0][0], chain[chain.len() - 1][0]);
-            let disk: Vec<[f64; 2]> = pts
-                .iter()
-                .map(|&(u, dy)| {
-                    let x = x0 + u * (x1 - x0);
-                    [x, surface_y(&chain, x) + dy]
-                })
-                .collect();
+            let disk = over_chain(&chain, &pts);
             let nearest = with_folds(&chain, &disk, FoldRule::Nearest).eval();
             let facing = with_folds(&chain, &disk, FoldRule::Facing).eval();
             match nearest {

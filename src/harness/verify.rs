@@ -44,8 +44,9 @@ fn differ<V>(
     })
 }
 
-/// Which cached runs to rerun: up to `per_case` of those that ended in an error and up to
-/// `per_case` of the others, evenly spread over the plan (deterministic).
+/// Which cached runs to rerun (positions in `indices`' first components): up to `per_case` of
+/// those that ended in an error and up to `per_case` of the others, evenly spread over the
+/// plan (deterministic).
 fn choose(indices: &[(usize, bool)], per_case: usize) -> Vec<usize> {
     let mut out = Vec::new();
     for failed in [true, false] {
@@ -65,14 +66,14 @@ pub fn verify_case(case: &dyn Reproduction, cfg: &RunConfig, cache: &Cache, per_
     let specs: Vec<RunSpec> = case.runs(cfg);
     let found: Vec<(usize, super::RunRecord)> =
         specs.iter().enumerate().filter_map(|(i, s)| cache.lookup(&ns, cfg, s).map(|r| (i, r))).collect();
-    let flags: Vec<(usize, bool)> = found.iter().map(|(i, r)| (*i, r.error.is_some())).collect();
+    let flags: Vec<(usize, bool)> = found.iter().enumerate().map(|(k, (_, r))| (k, r.error.is_some())).collect();
     let chosen = choose(&flags, per_case);
     let start = std::time::Instant::now();
     let mismatches: Vec<(String, String)> = chosen
         .par_iter()
-        .filter_map(|&i| {
-            let rec = &found.iter().find(|(j, _)| *j == i).expect("chosen from found").1;
-            let spec = &specs[i];
+        .filter_map(|&k| {
+            let (i, rec) = &found[k];
+            let spec = &specs[*i];
             let now: Result<(Observables, Arrays), String> = spec.job.run().map_err(|e| e.to_string());
             let diff = match (&now, &rec.observables, &rec.error) {
                 (Ok((o, a)), Some(co), None) => {
