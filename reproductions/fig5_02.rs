@@ -8,78 +8,89 @@
 //! similar results.
 //!
 //! **Simulated (pool `ch5`, shared with Figs 5.4 and 5.7).** Ch. 5.1's scene
-//! (`scene::presets::oblique_ch5`): an 800-point random disk (k_a^(d) = 1, k_b = 10⁻³ k_a in the
-//! crate's bond-length reading) on a 4000-point 8R × 2R random wall at the same density with
-//! k_a^(w) = k_a^(d)/100 (the disk's bond length as unit for both), sides and bottom fixed,
-//! δ = 0.03 R on both surfaces, a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c, v_t = |v| sin γ,
-//! v_n = |v| cos γ, velocity Verlet at Δt = 10⁻³ R/c (`shared::ch5::METHOD`, the economy measured in
-//! fig5_05; the probes fail with Forest–Ruth as with it); the disk starts l_th + 0.005 R above the
-//! highest wall point, the contact centred on the wall (`shared::ch5`).
+//! (`scene::presets::oblique_ch5`): an 800-point random disk (k_a^(d) = 1, k_b = 10⁻³ k_a) on a
+//! 4000-point 8R × 2R random wall at the same density with k_a^(w) = k_a^(d)/100, sides and
+//! bottom fixed, δ = 0.03 R on both surfaces, a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c,
+//! v_t = |v| sin γ, v_n = |v| cos γ, velocity Verlet (`shared::ch5::METHOD`, the economy measured
+//! in fig5_05); the disk starts l_th + 0.005 R above the highest wall point (`shared::ch5`).
+//! It runs in two readings of the spring constants (`shared::ch5::Reading`):
+//! - **Bond-length reading** (the crate's, k = k_a m c²/ℓ², E ≈ 392 m c²/R², Eq. 1.15 as
+//!   printed), Δt = 10⁻³ R/c: the probe `probe_*` (Ψ₁ = 1, 3, one lattice), entry
+//!   `soft_runs_completing`.
+//! - **Stiff reading** (every spring ×`STIFF_FACTOR` = 9.54·10³/392 ≈ 24.3, so that E is the
+//!   text's 9.54·10³ m c²/R²; Δt = 10⁻³/√24.3 R/c; `FoldRule::Facing` for the folded wall):
+//!   the sweep `stiff_*` that Figs 5.2, 5.4 and 5.7 are reduced from, and the Ch. 5.4 variants.
+//!
+//! **Why two readings.** In the bond-length reading every soft-wall impact tried blows up
+//! (`Fault::Penetration`, 3–50 R/c into the contact) at γ = 0°, 45°, 60°, 80°, for δ = 0.03,
+//! 0.02, 0.01 R, at |v| = 0.05 c and 0.03 c, for the 400 + 2000 system and at Δt = 2.5·10⁻⁴ R/c
+//! (sessions 3–5). Two causes were found (REPORT.md, `random_lattice_ka_units` and
+//! `eq1_15_folded_surface`): the soft wall's sound speed is ≈ 0.09 c, so the impact is at
+//! Mach ≈ 1.1 and the disk sinks 1.4–1.8 R into the 2 R wall; and the wall's surface folds into
+//! zero-width fingers in the rough disk's notches, where Eq. 1.15's "nearest spring" is the
+//! finger's far side and reports a penetration that never happened (`examples/ch5_penetration`).
+//! The stiff reading takes the wall to Mach ≈ 0.16 and the facing rule handles the folds; the
+//! literal rule still fails there (session 7, `examples/ch5_stiffness_probe`).
+//!
+//! **Measured (stiff reading, `cargo run --release --example ch5_stiffness_probe -- 24.3 3 facing
+//! 0.5 4.5 10`, session 8).** Every impact completes, ≈ 7 s each, energy error ≤ 7·10⁻⁵,
+//! contacts of 12–26 R/c; e = 0.66, 0.63, 0.68 at Ψ₁ = 0.5; 1.04, 1.16, 0.89 at 4.5; 0.94, 1.13,
+//! 0.90 at 10. The disk's centre goes ≈ 0.45 R down at Ψ₁ = 0.5, so |x_c − x_a| from the
+//! compression is ≈ 0.9 R rather than the text's 0.55 R; e at near-normal incidence is ≈ 0.66,
+//! below the text's e_α = 0.95.
 //!
 //! **Theory.** Eq. 5.5 through Eqs. 5.3 (corrected, `theory::louge_tilt`), 5.4, 5.6, 5.7, 5.8
 //! (corrected) with the measured mean μ at each angle, e_α = 0.95, |x_c − x_a| = 0.55 R, for
 //! the dissertation's ν = 0.075 and for our lattice's ν = 0.25 (fig4_03); the curves join the
 //! angles by straight lines (the dissertation used a cubic spline).
 //!
-//! **Status.** At |v(0)| = 0.1 c every soft-wall impact tried blows up: a disk surface point
-//! passes through a wall surface spring (`forces::surface`, `Fault::Penetration`) 3–50 R/c into
-//! the contact, at γ = 0°, 45°, 60°, 80° and for δ = 0.03, 0.02, 0.01 R (δ = 0 too at γ = 45°), at |v| = 0.05 c and
-//! 0.03 c too, for the 400 + 2000 system too, and with Δt = 2.5·10⁻⁴ R/c at the same instant as
-//! with 10⁻³ R/c (so not a step-size error). Why: in the crate's bond-length reading the soft wall
-//! (k_a^(w) = 0.01 m c²/ℓ², E ≈ 1.11 k, fig4_03) has a longitudinal sound speed of ≈ 0.09 c, so the
-//! impact is at Mach ≈ 1.1 and the wall cannot stop the disk elastically: the runs that survive
-//! (δ = 0 and δ = 0.01 R at γ = 0°) show the disk sinking through the whole 2R-thick wall to its
-//! fixed bottom (lowest centre height −2.06 R and −2.00 R), e = 0.21 and 0.24, contacts of 81 and
-//! 124 R/c (≈ 20 s each). With the dissertation's E = 9.54·10³ m c²/R² (Ch. 5.1) the wall's sound
-//! speed would be ≈ 0.6 c and the impact at Mach ≈ 0.16; its e_α = 0.95 at normal incidence
-//! belongs to that regime. At |v| = 0.015 c the runs still blow up at Ψ₁ = 1, 3, 6 (23–65 R/c into
-//! the contact; Ψ₁ = 10 survives, e = 0.60). At |v| = 0.01 c (Mach ≈ 0.11 in our reading) most
-//! runs survive: Ψ₁ = 0, 1, 3, 4, 6 (seed 1) give e = 0.80, 0.83, 0.79, 0.67, 0.51 (no e > 1),
-//! μ = 0.04, 0.24, 0.20, 0.24, 0.30, contacts of 100–124 R/c, 14–20 s an impact; Ψ₁ = 2 blows up
-//! 42 R/c into the contact, at the wall surface spring (2901, 2876) that also fails at 0.015 c
-//! (seed 1: the same wall lattice), which points at a local trap of the rough wall surface rather
-//! than a global energy balance: with the wall smooth and the disk rough (δ_w = 0, δ_d = 0.03 R)
-//! the same Ψ₁ = 2 impact survives (e = 0.91, μ = 0.13), while at 0.1 c (γ = 45°) a smooth wall
-//! with a rough disk and a rough wall with a smooth disk both fail. The contact half-length √(2R(R − y_min)) is 0.55 R at
-//! γ = 0° (the dissertation's |x_c − x_a| = 0.55 R). The entries computed from the sweep are
-//! therefore `pending` with the failure; the reduction computes them as soon as the runs succeed.
+//! **Operational claims.** `e_rise`: mean e at Ψ₁ = 4.5 minus mean e at Ψ₁ = 0.5 ("COR increases
+//! with increasing Ψ₁"), the entry the quick tier can resolve; `stiff_runs_completing`: the
+//! fraction of the stiff sweep's impacts that complete; the peak entries need the full sweep.
 //!
-//! **Eq. 5.3 with both ν.** The theory curves are drawn for ν = 0.075 (dissertation) and
-//! ν = 0.25 (ours); with no μ measured they are not drawn at quick fidelity.
-//!
-//! **Probe.** At quick fidelity two soft-wall impacts (Ψ₁ = 1 and 3, one lattice sample) are run
-//! so that the failure is a tested entry, `soft_runs_completing` (the fraction of soft-wall runs
-//! at 0.1 c that complete; at full fidelity over the whole sweep); the case expects failed runs
-//! and judges them itself.
-//!
-//! **Fidelities.** quick: the probe only (`shared::ch5::SKIPPED`: the main sweep's failures would
-//! cost minutes; measured: Ψ₁ = 1, 3, 6, 10 × 2 samples, plus one fixed-v_n and one 400 + 2000 run at
-//! Ψ₁ = 3, all fail within ≈ 1–6 s, ≈ 17 s in all); full: Ψ₁ = 0.25 … 10
-//! (12 angles) × 100 samples for each of |v| = 0.1 c, fixed v_n = 0.1 c, 400 + 2000 points and
-//! |v| = 0.01 c. The cost of the 0.1 c sweeps cannot be measured while they fail (≈ 3 s a failed
-//! run: ≈ 1 h for the three with Forest–Ruth); the 0.01 c sweep ≈ 1200 × 17 s ≈ 5.7 h of CPU with
-//! Forest–Ruth. Velocity Verlet takes a third of that (one 0.01 c impact, Ψ₁ = 3, seed 1000: 4.5 s
-//! against 13.6 s; both stop at t = 105.2 R/c as disk point 63 passes the same wall spring): ≈ 2.2 h
-//! for all four sweeps.
+//! **Fidelities.** quick: the bond-length probe (2 failing runs, ≈ 3 s) and the stiff sweep at
+//! `shared::ch5::QUICK_PSI1` = 0.5, 4.5 × 2 lattices (≈ 30 s of CPU); full: the stiff sweep at
+//! `FULL_PSI1` (12 angles) × 100 lattices (≈ 1200 × 7 s ≈ 2.3 h of CPU) and the Ch. 5.4
+//! variants in the stiff reading with [`VARIANT_SAMPLES`] lattices per angle (our choice; the
+//! text gives no count): fixed v_n = 0.1 c at the angles where the slide v_t t_c (t_c ≈ 25 R/c)
+//! stays on the 8R wall (Ψ₁ ≤ 2), the 400 + 2000 system, and |v| = 0.01 c.
 //!
 //! **Reference data:** `reference-data/fig5_02.json`.
 
-use super::shared::ch5::{self as c5, E_ALPHA, NU_DISSERTATION, NU_OURS, SOFT, SPEED};
-use crate::harness::{
-    Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
-};
+use super::shared::ch5::{self as c5, Reading, E_ALPHA, NU_DISSERTATION, NU_OURS, POINTS, SOFT, SPEED, STIFF};
+use crate::harness::{Curve, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// The slow impact speed of Ch. 5.4, c.
 const SLOW: f64 = 0.01;
 
-/// Ψ₁ of the quick probe of the soft wall at 0.1 c (one lattice sample each).
+/// Ψ₁ of the bond-length probe of the soft wall at 0.1 c (one lattice sample each).
 const PROBE_PSI1: [f64; 2] = [1.0, 3.0];
+
+/// Lattices per angle of the Ch. 5.4 variants at full fidelity (our choice: the text gives none).
+pub const VARIANT_SAMPLES: u64 = 10;
+
+/// Largest Ψ₁ of the fixed-v_n variant: v_t = 0.1 c Ψ₁ over a ≈ 25 R/c contact slides 5 R at
+/// Ψ₁ = 2, which a disk starting at x = −3 R on the 8R wall (±4 R) still finishes on the wall.
+const VN_MAX_PSI1: f64 = 2.0;
+
+/// The Ψ₁ of the two ends of `e_rise` (both in the quick and the full sweep).
+const RISE: (f64, f64) = (0.5, 4.5);
 
 /// The case.
 pub struct Case;
 
-/// Entries computed from the soft-wall sweep at |v| = 0.1 c.
+/// Entries computed from the stiff-reading sweep at |v| = 0.1 c.
 const SWEEP_ENTRIES: [&str; 3] = ["e_max", "psi1_at_e_peak", "theory_minus_data"];
+
+/// The fraction of the runs whose label starts with `prefix_` that complete, and up to two of
+/// their failures as notes.
+fn completing(runs: &[RunResult], prefix: &str, notes: &mut Vec<String>) -> Option<f64> {
+    let mine: Vec<&RunResult> = runs.iter().filter(|r| r.spec.label.starts_with(&format!("{prefix}_"))).collect();
+    for r in mine.iter().filter(|r| r.result.is_err()).take(2) {
+        notes.push(format!("{} failed: {}", r.spec.label, r.result.as_ref().err().cloned().unwrap_or_default()));
+    }
+    (!mine.is_empty()).then(|| mine.iter().filter(|r| r.result.is_ok()).count() as f64 / mine.len() as f64)
+}
 
 impl Reproduction for Case {
     fn id(&self) -> &'static str {
@@ -99,77 +110,75 @@ impl Reproduction for Case {
     }
 
     fn expects_failures(&self) -> bool {
-        // The soft-wall runs at 0.1 c blow up (module doc): whether they complete is an entry.
+        // The bond-length probe blows up (module doc): whether its runs complete is an entry, as
+        // is whether the stiff sweep's do.
         true
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        let mut runs = c5::soft_plan(cfg);
-        if cfg.fidelity == Fidelity::Quick {
-            // A probe of the soft-wall scene, so that its failure is tested, not only described.
-            runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
-        }
-        let (psi, n): (Vec<f64>, u64) = match cfg.fidelity {
-            // Not run: they blow up like the main sweep (`shared::ch5::SKIPPED`).
-            Fidelity::Quick => (vec![], 0),
-            Fidelity::Full => (c5::FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
-        };
-        for &p in &psi {
-            for k in 0..n {
-                // Fixed v_n = 0.1 c: |v| = v_n √(1 + Ψ₁²).
-                runs.push(c5::run("vn", SOFT, p, SPEED * (1.0 + p * p).sqrt(), k, cfg));
-                let mut small = c5::run("small", SOFT, p, SPEED, k, cfg);
-                small.job = Job::impact(c5::scene(p, SPEED, (400, 2000), SOFT, super::shared::lattice_seed(cfg, k)));
-                runs.push(small);
-                if cfg.fidelity == Fidelity::Full {
-                    runs.push(c5::run("slow", SOFT, p, SLOW, k, cfg));
+        let mut runs = c5::stiff_plan(cfg);
+        // The bond-length reading's failure, tested at both fidelities.
+        runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
+        if cfg.fidelity == Fidelity::Full {
+            let n = cfg.samples_or(VARIANT_SAMPLES as usize).min(VARIANT_SAMPLES as usize) as u64;
+            for &p in &c5::FULL_PSI1 {
+                for k in 0..n {
+                    if p <= VN_MAX_PSI1 {
+                        // Fixed v_n = 0.1 c: |v| = v_n √(1 + Ψ₁²).
+                        let at = (SOFT, p, SPEED * (1.0 + p * p).sqrt());
+                        runs.push(c5::run_in(Reading::Stiff, "vn", at, POINTS, k, cfg));
+                    }
+                    runs.push(c5::run_in(Reading::Stiff, "small", (SOFT, p, SPEED), (400, 2000), k, cfg));
+                    runs.push(c5::run_in(Reading::Stiff, "slow", (SOFT, p, SLOW), POINTS, k, cfg));
                 }
             }
         }
         runs
     }
 
-    /// Full tier not cached: the `ch5` pool is counted here: ≈ 1 h for the three 0.1c sweeps
-    /// (failing runs) and ≈ 1200 × 17 s for the 0.01c sweep with Forest–Ruth, a third of that with
-    /// velocity Verlet (module doc).
+    /// Full tier (the `ch5` pool's soft-wall runs are counted here): the stiff sweep ≈ 1200 × 7 s
+    /// (measured, module doc), the variants ≈ 50 × 7 s (fixed v_n), 120 × 3.5 s (400 + 2000) and
+    /// 120 × 14 s (0.01 c, estimated at twice the 0.1 c cost).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some((3600.0 + 1200.0 * 17.0) / 3.0)
+        Some(1200.0 * 7.0 + 50.0 * 7.0 + 120.0 * 3.5 + 120.0 * 14.0)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = Outcome {
             plot: PlotSpec {
                 x_label: "Ψ₁ = tan γ".into(),
                 y_label: "e".into(),
-                series: vec!["e soft".into()],
+                series: vec!["e stiff".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
-        let t = c5::tally(runs, "soft");
-        out.notes.push(c5::failure_note("soft wall, |v| = 0.1 c", &t));
-        // Fraction of the soft-wall impacts at 0.1 c (the sweep, or the quick probe) that complete.
-        let soft: Vec<&RunResult> =
-            runs.iter().filter(|r| r.spec.label.starts_with("soft_") || r.spec.label.starts_with("probe_")).collect();
-        if !soft.is_empty() {
-            let ok = soft.iter().filter(|r| r.result.is_ok()).count();
-            out.values.insert("soft_runs_completing".into(), ok as f64 / soft.len() as f64);
-            for r in soft.iter().filter(|r| r.result.is_err()).take(2) {
-                out.notes.push(format!(
-                    "{} failed: {}",
-                    r.spec.label,
-                    r.result.as_ref().err().cloned().unwrap_or_default()
-                ));
+        for (prefix, what) in [
+            (STIFF, "soft wall, |v| = 0.1 c, stiff reading"),
+            ("probe", "soft wall, |v| = 0.1 c, bond-length reading (probe)"),
+        ] {
+            out.notes.push(c5::failure_note(what, &c5::tally(runs, prefix)));
+        }
+        if let Some(f) = completing(runs, "probe", &mut out.notes) {
+            out.values.insert("soft_runs_completing".into(), f);
+        }
+        if let Some(f) = completing(runs, STIFF, &mut out.notes) {
+            out.values.insert("stiff_runs_completing".into(), f);
+        }
+        // Failures of the Ch. 5.4 variants are findings too; they are counted in their notes below.
+        let e_all = c5::series(runs, STIFF, "e", "e stiff");
+        let at = |x: f64| e_all.points.iter().find(|p| p.x == x).map(|p| p.mean);
+        match (at(RISE.0), at(RISE.1)) {
+            (Some(a), Some(b)) => {
+                out.values.insert("e_rise".into(), b - a);
+            }
+            _ => {
+                out.pending.insert(
+                    "e_rise".into(),
+                    format!("no successful stiff-reading run at Ψ₁ = {} or {}", RISE.0, RISE.1),
+                );
             }
         }
-        // Any other failure is a problem of the case, not a finding.
-        for r in runs.iter().filter(|r| r.result.is_err() && !soft.iter().any(|s| s.spec.label == r.spec.label)) {
-            out.notes.push(format!(
-                "run {} failed: {}",
-                r.spec.label,
-                r.result.as_ref().err().cloned().unwrap_or_default()
-            ));
-        }
-        let main = c5::sweep(runs, "soft");
+        let main = c5::sweep(runs, STIFF);
         let peak_of = |s: &c5::Sweep| c5::peak(&s.e).map(|p| p.0);
         // Ch. 5.4: fixed v_n.
         match c5::sweep(runs, "vn") {
@@ -178,11 +187,14 @@ impl Reproduction for Case {
                     out.values.insert("e_below_one_fixed_vn".into(), y);
                 }
                 let mut e = v.e;
-                e.name = "e soft fixed v_n".into();
+                e.name = "e stiff fixed v_n".into();
                 out.series.push(e);
             }
             Err(why) => {
-                out.pending.insert("e_below_one_fixed_vn".into(), format!("fixed v_n = 0.1 c sweep: {why}"));
+                out.pending.insert(
+                    "e_below_one_fixed_vn".into(),
+                    format!("fixed v_n = 0.1 c sweep (full fidelity only, Ψ₁ ≤ {VN_MAX_PSI1}): {why}"),
+                );
             }
         }
         // Ch. 5.4: |v| = 0.01 c (full fidelity only: ≈ 15–20 s an impact).
@@ -192,7 +204,7 @@ impl Reproduction for Case {
                     out.values.insert("peak_shift_slow".into(), a - b);
                 }
                 let mut e = slow.e;
-                e.name = "e soft |v| = 0.01c".into();
+                e.name = "e stiff |v| = 0.01c".into();
                 out.series.push(e);
             }
             (slow, m) => {
@@ -203,11 +215,7 @@ impl Reproduction for Case {
                 let why: Vec<String> = why.into_iter().flatten().collect();
                 out.pending.insert(
                     "peak_shift_slow".into(),
-                    format!(
-                        "{}. The |v| = 0.01 c sweep runs only at full fidelity: measured ≈ 14–20 s an impact (contacts of 100–124 R/c; \
-                         γ = 0°, 45°, 80.5°, seed 1: e = 0.80, 0.83, 0.51), 12 angles × 100 samples ≈ 5–6 h of CPU",
-                        why.join("; ")
-                    ),
+                    format!("{} (the |v| = 0.01 c sweep runs at full fidelity only)", why.join("; ")),
                 );
             }
         }
@@ -223,12 +231,12 @@ impl Reproduction for Case {
                     out.values.insert("small_system_similar".into(), diff.iter().sum::<f64>() / diff.len() as f64);
                 }
                 let mut e = small.e;
-                e.name = "e soft 400+2000".into();
+                e.name = "e stiff 400+2000".into();
                 out.series.push(e);
             }
             (small, m) => {
                 let why = [
-                    small.err().map(|w| format!("400 + 2000 sweep: {w}")),
+                    small.err().map(|w| format!("400 + 2000 sweep (full fidelity only): {w}")),
                     m.as_ref().err().map(|w| format!("800 + 4000 sweep: {w}")),
                 ];
                 let why: Vec<String> = why.into_iter().flatten().collect();
@@ -247,7 +255,7 @@ impl Reproduction for Case {
                 for k in SWEEP_ENTRIES {
                     out.pending.insert(k.into(), why.clone());
                 }
-                out.series.extend([c5::series(runs, "soft", "e", "e soft"), c5::series(runs, "soft", "mu", "mu soft")]);
+                out.series.extend([e_all, c5::series(runs, STIFF, "mu", "mu stiff")]);
                 return Ok(out);
             }
         };
@@ -269,7 +277,7 @@ impl Reproduction for Case {
             }
             out.curves.push(Curve::line(format!("Eq. 5.5, e_α = {E_ALPHA}, ν = {nu}"), curve.0, curve.1));
         }
-        let a = c5::half_length_series(runs, "soft", "contact half-length soft");
+        let a = c5::half_length_series(runs, STIFF, "contact half-length stiff");
         if let Some(p) = a.points.first() {
             out.values.insert("contact_half_length_first".into(), p.mean);
         }

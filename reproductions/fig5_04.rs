@@ -3,8 +3,8 @@
 //! **Claim.** "Figure 5.4 shows μ has a peak around Ψ₁ = 3.0"; Eq. 5.10 with the fitting
 //! parameters ζ = 0.397 and η_tρ = 0.163 c/R "reproduces our numerical result".
 //!
-//! **Simulated.** The soft-wall sweep of Fig. 5.2 (pool `ch5`, `shared::ch5::soft_plan`; scene
-//! and status in `fig5_02`'s module docs): μ = |J·t|/|J·n| with J the wall's impulse on the disk
+//! **Simulated.** The soft-wall sweep of Fig. 5.2 in the stiff reading (pool `ch5`,
+//! `shared::ch5::stiff_plan`; scene, readings and status in `fig5_02`'s module docs): μ = |J·t|/|J·n| with J the wall's impulse on the disk
 //! (observable `mu`).
 //!
 //! **Fit.** `fit::theory_fits::friction_eq5_10`: ζ and η_tρ of Eq. 5.10,
@@ -14,8 +14,12 @@
 //! sign for |v| = 0.1 c, so Eq. 5.10 with ζ = 0.397, η_tρ = 0.163 c/R has no peak; the curve with
 //! those values is drawn too.
 //!
-//! **Status.** Every soft-wall impact at |v| = 0.1 c blows up (see `fig5_02`): the entries are
-//! `pending` until the runs succeed.
+//! **Status.** In the crate's bond-length reading every soft-wall impact at |v| = 0.1 c blows up
+//! (`fig5_02`); the sweep therefore runs in the stiff reading (every spring ×24.3, E = 9.54·10³,
+//! `FoldRule::Facing`), where every impact tried completes. The quick tier's two angles cannot
+//! place a peak or fit two parameters: the entries are `pending` there and computed at full
+//! fidelity. Measured with `examples/ch5_stiffness_probe` (4 lattices): mean μ = 0.17, 0.24,
+//! 0.40, 0.34, 0.33, 0.33, 0.33 at Ψ₁ = 0.5, 1, 2, 3, 4.5, 6, 8, a peak near 2 rather than 3.
 //!
 //! **Fidelities.** As `fig5_02` (the same runs).
 //!
@@ -47,7 +51,7 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        c5::soft_plan(cfg)
+        c5::stiff_plan(cfg)
     }
 
     /// Full tier: its runs are its pool's, whose estimate is counted for `fig5_02`.
@@ -59,18 +63,18 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "Ψ₁ = tan γ".into(),
                 y_label: "μ".into(),
-                series: vec!["mu soft".into()],
+                series: vec!["mu stiff".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
-        let s = match c5::sweep(runs, "soft") {
+        let s = match c5::sweep(runs, c5::STIFF) {
             Ok(s) => s,
             Err(why) => {
                 for k in ["psi1_at_mu_peak", "zeta", "eta_t_rho"] {
                     out.pending.insert(k.into(), why.clone());
                 }
-                out.series.push(c5::series(runs, "soft", "mu", "mu soft"));
+                out.series.push(c5::series(runs, c5::STIFF, "mu", "mu stiff"));
                 return Ok(out);
             }
         };

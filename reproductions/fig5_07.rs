@@ -4,7 +4,8 @@
 //! e^α = −(v(t_f)·n_α)/(v(0)·n_α), the comparison between our numerical results and Eq. (5.5)
 //! becomes as Fig. (5.7). Also in this case, the agreement seems to be fair."
 //!
-//! **Simulated.** The soft-wall sweep of Fig. 5.2 (pool `ch5`; scene and status in `fig5_02`).
+//! **Simulated.** The soft-wall sweep of Fig. 5.2 in the stiff reading (pool `ch5`,
+//! `shared::ch5::stiff_plan`; scene, readings and status in `fig5_02`).
 //!
 //! **Theory.** At each angle: tan α from Eqs. 5.3 (corrected) and 5.4 with the mean μ there and
 //! |x_c − x_a| = 0.55 R; e_α = −(v(t_f)·n_α)/(v(0)·n_α), n_α = cos α n − sin α t, from each run's
@@ -15,8 +16,9 @@
 //! **Operational claim.** "Fair agreement": `rms_relative_difference` = rms over the angles of
 //! (e_Eq5.5 − e_data)/e_data, with ν = 0.075.
 //!
-//! **Status.** Every soft-wall impact at |v| = 0.1 c blows up (see `fig5_02`): the entry is
-//! `pending` until the runs succeed.
+//! **Status.** The sweep runs in the stiff reading (`fig5_02`: the bond-length reading's soft-wall
+//! impacts blow up). The quick tier's two angles are too few for the comparison (`pending`); it is
+//! computed at full fidelity.
 //!
 //! **Fidelities.** As `fig5_02` (the same runs).
 //!
@@ -46,7 +48,7 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        c5::soft_plan(cfg)
+        c5::stiff_plan(cfg)
     }
 
     /// Full tier: its runs are its pool's, whose estimate is counted for `fig5_02`.
@@ -58,21 +60,21 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "Ψ₁ = tan γ".into(),
                 y_label: "e".into(),
-                series: vec!["e soft".into()],
+                series: vec!["e stiff".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
-        let s = match c5::sweep(runs, "soft") {
+        let s = match c5::sweep(runs, c5::STIFF) {
             Ok(s) => s,
             Err(why) => {
                 out.pending.insert("rms_relative_difference".into(), why);
-                out.series.push(c5::series(runs, "soft", "e", "e soft"));
+                out.series.push(c5::series(runs, c5::STIFF, "e", "e stiff"));
                 return Ok(out);
             }
         };
         for nu in [NU_DISSERTATION, NU_OURS] {
-            let curve = c5::cor_curve(&s, nu, |psi, ta| c5::mean_e_alpha(runs, "soft", psi, ta));
+            let curve = c5::cor_curve(&s, nu, |psi, ta| c5::mean_e_alpha(runs, c5::STIFF, psi, ta));
             let rel: Vec<f64> = curve
                 .0
                 .iter()
@@ -91,7 +93,7 @@ impl Reproduction for Case {
             let ea: Vec<f64> = s
                 .angles
                 .iter()
-                .filter_map(|a| c5::tan_alpha(a.2, nu).and_then(|ta| c5::mean_e_alpha(runs, "soft", a.0, ta)))
+                .filter_map(|a| c5::tan_alpha(a.2, nu).and_then(|ta| c5::mean_e_alpha(runs, c5::STIFF, a.0, ta)))
                 .collect();
             out.notes.push(format!("ν = {nu}: measured e_α per angle {ea:.3?}."));
             out.curves.push(Curve::line(format!("Eq. 5.5, e_α measured, ν = {nu}"), curve.0, curve.1));

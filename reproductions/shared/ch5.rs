@@ -1,9 +1,16 @@
 //! The run plan and reductions shared by the Ch. 5 cases (Figs 5.2, 5.4, 5.5, 5.7): one impact
 //! of `scene::presets::oblique_ch5` per (wall, Ψ₁, sample), |v(0)| = 0.1 c, δ = 0.03 R.
 //!
+//! Two readings of the spring constants run here ([`Reading`]): the crate's bond-length reading,
+//! in which the soft wall's 0.1 c impacts blow up, and the stiff reading, which scales every spring
+//! constant so that the lattice's E is the dissertation's 9.54·10³ m c²/R² ([`STIFF_FACTOR`]) and
+//! uses [`FoldRule::Facing`] for the folded soft wall (REPORT.md, `random_lattice_ka_units` and
+//! `eq1_15_folded_surface`). Figs 5.2, 5.4 and 5.7 are reduced from the stiff reading's sweep.
+//!
 //! Samples differ by seed (lattices and roughness): sample k of base seed s has seed s·1000 + k.
 //! Labels name the job exactly (`soft_p6_s0`), so the cases of pool `ch5` share their runs.
 
+use crate::forces::FoldRule;
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
 use crate::integrate::Method;
 use crate::scene::presets;
@@ -36,33 +43,88 @@ pub fn scene(psi1: f64, speed: f64, points: (usize, usize), wall: f64, seed: u64
     scene
 }
 
-/// One impact at Ψ₁ = tan γ on a wall `wall` (k_a^(w)/k_a^(d)), at speed `speed`.
+/// One impact at Ψ₁ = tan γ on a wall `wall` (k_a^(w)/k_a^(d)), at speed `speed`, in the
+/// bond-length reading ([`Reading::BondLength`], 800 + 4000 points).
 pub fn run(prefix: &str, wall: f64, psi1: f64, speed: f64, sample: u64, cfg: &RunConfig) -> RunSpec {
-    let scene = scene(psi1, speed, POINTS, wall, super::lattice_seed(cfg, sample));
-    let coords = BTreeMap::from([
+    run_in(Reading::BondLength, prefix, (wall, psi1, speed), POINTS, sample, cfg)
+}
+
+/// How the spring constants of Ch. 5.1 are read (REPORT.md, `random_lattice_ka_units`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reading {
+    /// k = k_a m c²/ℓ² (the crate's reading, `scene::StiffnessUnit::BondLength`; E ≈ 392 m c²/R²),
+    /// with Eq. 1.15 as printed (`FoldRule::Nearest`).
+    BondLength,
+    /// Every spring constant ×[`STIFF_FACTOR`] (E = 9.54·10³ m c²/R², the text's number) and Δt
+    /// divided by √[`STIFF_FACTOR`] (`presets::stiffened`), with `FoldRule::Facing` for the soft
+    /// wall's folds (`presets::with_folds`).
+    Stiff,
+}
+
+/// The stiff reading's factor on every spring constant: the dissertation's E over our lattice's
+/// measured E in the bond-length reading, 9.54·10³ / 392 ≈ 24.3 (Ch. 4.1 and 5.1; fig4_03). The
+/// contact potential (a0, V0) is not scaled.
+pub const STIFF_FACTOR: f64 = super::DISSERTATION_E / super::RANDOM_LATTICE_E;
+
+/// [`scene`] in `reading`.
+pub fn scene_in(
+    reading: Reading,
+    psi1: f64,
+    speed: f64,
+    points: (usize, usize),
+    wall: f64,
+    seed: u64,
+) -> crate::scene::spec::SceneSpec {
+    let s = scene(psi1, speed, points, wall, seed);
+    match reading {
+        Reading::BondLength => s,
+        Reading::Stiff => presets::with_folds(presets::stiffened(s, STIFF_FACTOR), FoldRule::Facing),
+    }
+}
+
+/// One impact in `reading` at (wall k_a^(w)/k_a^(d), Ψ₁, |v(0)|) `at` with `points` (disk, wall).
+/// The label is `<prefix>_p<Ψ₁>_s<sample>`; the stiff reading adds the coordinate `stiffness`.
+pub fn run_in(
+    reading: Reading,
+    prefix: &str,
+    at: (f64, f64, f64),
+    points: (usize, usize),
+    sample: u64,
+    cfg: &RunConfig,
+) -> RunSpec {
+    let (wall, psi1, speed) = at;
+    let scene = scene_in(reading, psi1, speed, points, wall, super::lattice_seed(cfg, sample));
+    let mut coords = BTreeMap::from([
         ("psi1".into(), psi1),
         ("sample".into(), sample as f64),
         ("wall".into(), wall),
         ("speed".into(), speed),
     ]);
+    if reading == Reading::Stiff {
+        coords.insert("stiffness".into(), STIFF_FACTOR);
+    }
     RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
 }
 
-/// Why the soft-wall sweeps are not run at quick fidelity.
-pub const SKIPPED: &str = "not run at quick fidelity: every soft-wall impact tried at |v| ≥ 0.015 c blows up \
-    (a disk surface point passes through a wall surface spring 3–65 R/c into the contact; measured at \
-    Ψ₁ = 1, 3, 6, 10 × 2 samples, ≈ 1–6 s a failed run, see fig5_02's module docs), and the test counts a failed run \
-    as a failure; the full-fidelity sweep runs them and reports the failures";
+/// Ψ₁ of the quick stiff-reading sweep: the two ends of Fig. 5.2's rise (measured with
+/// `examples/ch5_stiffness_probe`, 4 lattices: mean e = 0.66 at 0.5, 1.01 at 4.5).
+pub const QUICK_PSI1: [f64; 2] = [0.5, 4.5];
 
-/// The soft-wall sweep of Figs 5.2, 5.4 and 5.7 (pool `ch5`). Quick: none ([`SKIPPED`]); full:
-/// [`FULL_PSI1`] × 100 samples.
-pub fn soft_plan(cfg: &RunConfig) -> Vec<RunSpec> {
-    let (psi, n): (Vec<f64>, u64) = match cfg.fidelity {
-        // Not run at quick fidelity: every soft-wall impact at |v| = 0.1 c blows up ([`SKIPPED`]).
-        Fidelity::Quick => (vec![], 0),
-        Fidelity::Full => (FULL_PSI1.to_vec(), cfg.samples_or(100) as u64),
+/// Label prefix of the stiff-reading soft-wall sweep of Figs 5.2, 5.4 and 5.7.
+pub const STIFF: &str = "stiff";
+
+/// The soft-wall sweep of Figs 5.2, 5.4 and 5.7 (pool `ch5`) in the stiff reading, |v(0)| = 0.1 c:
+/// quick [`QUICK_PSI1`] × 2 lattices, full [`FULL_PSI1`] × 100 (the dissertation's count).
+pub fn stiff_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+    let psi: &[f64] = match cfg.fidelity {
+        Fidelity::Quick => &QUICK_PSI1,
+        Fidelity::Full => &FULL_PSI1,
     };
-    psi.iter().flat_map(|&p| (0..n).map(move |k| (p, k))).map(|(p, k)| run("soft", SOFT, p, SPEED, k, cfg)).collect()
+    let n = super::samples(cfg, 2, 100);
+    psi.iter()
+        .flat_map(|&p| (0..n).map(move |k| (p, k)))
+        .map(|(p, k)| run_in(Reading::Stiff, STIFF, (SOFT, p, SPEED), POINTS, k, cfg))
+        .collect()
 }
 
 /// Series of observable `obs` against Ψ₁ over the runs whose label starts with `prefix`.
@@ -154,10 +216,10 @@ pub fn sweep(runs: &[RunResult], prefix: &str) -> Result<Sweep, String> {
     if angles.len() < MIN_ANGLES {
         let t = tally(runs, prefix);
         if t.0 + t.1 == 0 {
-            return Err(SKIPPED.into());
+            return Err(format!("no `{prefix}` runs at this fidelity"));
         }
         return Err(format!(
-            "only {} angles have ≥ {MIN_RUNS_PER_ANGLE} successful runs (need {MIN_ANGLES}); {}",
+            "only {} angles have ≥ {MIN_RUNS_PER_ANGLE} successful runs (need {MIN_ANGLES}: the quick tier runs 2 angles, the full tier 12); {}",
             angles.len(),
             failure_note("the sweep", &t)
         ));

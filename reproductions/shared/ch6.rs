@@ -32,7 +32,7 @@ pub const LOADS: [f64; 7] = [4e-3, 5e-3, 6e-3, 7e-3, 8e-3, 9e-3, 1e-2];
 /// Poisson's ratio of our random lattice (fig4_03).
 pub const NU_OURS: f64 = super::RANDOM_LATTICE_NU;
 /// The dissertation's E, m c²/R² (Ch. 4.1, Ch. 5.1).
-pub const E_DIS: f64 = 9.54e3;
+pub const E_DIS: f64 = super::DISSERTATION_E;
 /// The dissertation's ν (Ch. 4.1; Ch. 6.1: "ν = 0.075 in our case").
 pub const NU_DIS: f64 = 0.075;
 

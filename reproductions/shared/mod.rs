@@ -31,6 +31,12 @@ pub const RANDOM_LATTICE_NU: f64 = 0.253;
 /// Young's modulus of our random lattice over the spring constant k = k_a m c²/ℓ² (bond-length
 /// units, `src/lib.rs`), measured by `fig4_03` at full fidelity: E/k = 1.113 ± 0.030.
 pub const RANDOM_LATTICE_E_OVER_K: f64 = 1.113;
+/// Young's modulus of our random lattice in the bond-length reading, m c²/R², measured by
+/// `fig4_03` at full fidelity (the 1600-point density of Ch. 4: E = 392 ± 11).
+pub const RANDOM_LATTICE_E: f64 = 392.0;
+/// The dissertation's Young's modulus of its random lattice, m c²/R² (Ch. 4.1: "E = (9.54 ± 0.231)
+/// × 10³"; Ch. 5.1 quotes the same).
+pub const DISSERTATION_E: f64 = 9.54e3;
 
 #[cfg(test)]
 mod tests {
@@ -48,5 +54,7 @@ mod tests {
         assert!((RANDOM_LATTICE_NU - v("poisson")).abs() <= v("poisson_se"), "ν = {}", v("poisson"));
         let (e, se) = (v("young_over_k"), v("young_over_k_se"));
         assert!((RANDOM_LATTICE_E_OVER_K - e).abs() <= se, "E/k = {e}");
+        let (e, se) = (v("young"), v("young_se"));
+        assert!((RANDOM_LATTICE_E - e).abs() <= se, "E = {e}");
     }
 }
