@@ -8,8 +8,10 @@
 //! `src/main.rs`, `src/bench.rs`, and `src/scene/presets.rs` (a preset only builds a
 //! `SceneSpec`, and the whole spec is part of a run's job, hence of its key). Comment lines
 //! (trimmed start `//`, so also doc comments) and blank lines are left out, so documenting
-//! the simulator does not invalidate the committed full-fidelity runs. FNV-1a 64 over the
-//! sorted relative paths and the remaining lines: a change detector, not a security hash.
+//! the simulator does not invalidate the committed full-fidelity runs; so are unit-test modules
+//! (a line `#[cfg(test)]` followed by a top-level `mod …{`, up to its closing `}` in column 0,
+//! which rustfmt puts there), so that editing a test does not either. FNV-1a 64 over the sorted
+//! relative paths and the remaining lines: a change detector, not a security hash.
 
 use std::path::{Path, PathBuf};
 
@@ -44,6 +46,32 @@ fn fnv(hash: &mut u64, bytes: &[u8]) {
     }
 }
 
+/// The lines of `text` without its top-level unit-test modules: from a line `#[cfg(test)]` whose
+/// next line starts a top-level module (`mod name {`, unindented) to the next line that is exactly
+/// `}` (rustfmt's closing brace of a top-level item). Anything else is kept.
+fn without_test_modules(text: &str) -> impl Iterator<Item = &str> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut kept = Vec::with_capacity(lines.len());
+    let mut i = 0;
+    while i < lines.len() {
+        let starts_test_mod = lines[i].trim_end() == "#[cfg(test)]"
+            && lines.get(i + 1).is_some_and(|l| l.starts_with("mod ") && l.trim_end().ends_with('{'));
+        if starts_test_mod {
+            match lines[i + 2..].iter().position(|l| *l == "}") {
+                Some(end) => {
+                    i += 2 + end + 1;
+                    continue;
+                }
+                // No closing brace in column 0: not rustfmt's layout, keep everything.
+                None => {}
+            }
+        }
+        kept.push(lines[i]);
+        i += 1;
+    }
+    kept.into_iter()
+}
+
 fn main() {
     println!("cargo:rerun-if-changed=src");
     println!("cargo:rerun-if-changed=build.rs");
@@ -55,7 +83,7 @@ fn main() {
         fnv(&mut h, f.to_string_lossy().replace('\\', "/").as_bytes());
         fnv(&mut h, &[0]);
         let text = std::fs::read_to_string(f).unwrap_or_default();
-        for line in text.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("//")) {
+        for line in without_test_modules(&text).map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("//")) {
             fnv(&mut h, line.as_bytes());
             fnv(&mut h, b"\n");
         }

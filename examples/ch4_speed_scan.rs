@@ -7,12 +7,14 @@
 //! at one lower v_n. Samples use the pool's seeds (1000 + s), so v_n = 0.1 reproduces the
 //! quick ch4 pool.
 //!
-//! `cargo run --release --example ch4_speed_scan -- [v_n,...] [samples] [tan,...] [dt] [method]`
+//! `cargo run --release --example ch4_speed_scan -- [v_n,...] [samples] [tan,...] [dt] [method] [F]`
 //! e.g. `-- 0.05,0.07 3 0.1,0.15,0.25,0.4,1,2` (default step: the preset's Forest–Ruth at
 //! 10⁻³ R/c; `-- 0.1 12 0.25 2.5e-4 forest_ruth` reruns the pool's samples at a finer step). Prints one row per (v_n, tan γ): mean and
 //! standard error of e and β over the samples, and the failed runs with their errors. With
 //! `CH4_SCAN_SAMPLES=1` in the environment, each sample's e and β also go to stderr (for paired
-//! comparisons of two steps or methods on the same seeds).
+//! comparisons of two steps or methods on the same seeds). `F` (default 1) multiplies every spring
+//! constant and divides the step by √F (`presets::stiffened`): `-- 0.1 4 0.15,0.4,1 1e-3 fr 24.3`
+//! runs Ch. 5's stiff reading (E = 9.54·10³ m c²/R², `shared::ch5::STIFF_FACTOR`) on Ch. 4's scene.
 
 use rayon::prelude::*;
 use restitution::harness::Job;
@@ -37,6 +39,8 @@ fn main() {
     let tans = list(args.next(), &[0.1, 0.15, 0.25, 0.4, 1.0, 2.0]);
     let dt: Option<f64> = args.next().map(|s| s.parse().expect("dt: a number, R/c"));
     let method = args.next().map(|s| restitution::integrate::Method::parse(&s).expect("method: rk4, vv, fr or pefrl"));
+    let factor: f64 = args.next().map_or(1.0, |s| s.parse().expect("F: a number"));
+    assert!(factor.is_finite() && factor > 0.0, "F must be finite and > 0, got {factor}");
     let jobs: Vec<(f64, f64, u64)> =
         speeds.iter().flat_map(|&v| tans.iter().flat_map(move |&t| (0..samples).map(move |s| (v, t, s)))).collect();
     let out: Vec<_> = jobs
@@ -45,6 +49,7 @@ fn main() {
             let mut scene = oblique_ch4_centred(t.atan(), v, 1600, 1600, 0.03, 1000 + s);
             scene.dt = dt.unwrap_or(scene.dt);
             scene.integrator = method.unwrap_or(scene.integrator);
+            let scene = if factor == 1.0 { scene } else { restitution::scene::presets::stiffened(scene, factor) };
             Job::impact(scene).run()
         })
         .collect();

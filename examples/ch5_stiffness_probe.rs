@@ -8,6 +8,10 @@
 //!
 //! `cargo run --release --example ch5_stiffness_probe -- [F] [seeds] [rule] [psi1 ...]`
 //! (defaults 24.3, 2, facing, Ψ₁ = 0.5 1 2 3 4.5 6 8; rule `nearest`, `facing` or `both`).
+//! `CH5_PROBE_DT=<Δt>` in the environment replaces the scaled step 10⁻³/√F R/c (for paired
+//! step-size comparisons on the same lattices); `CH5_PROBE_WALL=<k_a^(w)/k_a^(d)>` replaces the soft
+//! wall's 0.01 (10 is fig5_05's hard wall); `CH5_PROBE_SEED0=<s>` starts the seeds at s instead of
+//! 1000 (sample k of the cases is seed 1000 + k).
 
 use restitution::forces::FoldRule;
 use restitution::integrate::Method;
@@ -34,11 +38,18 @@ fn main() {
     println!("F\trule\tpsi1\tseed\te\tbeta\tmu\tcom_y_min\tt_contact\tmax_energy_error\tcpu_s");
     for &rule in &rules {
         for &p in &psi {
-            for seed in 1000..1000 + seeds {
-                let mut spec = presets::oblique_ch5(p.atan(), 0.1, 800, 4000, 0.01, 0.03, seed);
+            let seed0: u64 = std::env::var("CH5_PROBE_SEED0")
+                .map_or(1000, |s| s.parse().unwrap_or_else(|_| panic!("CH5_PROBE_SEED0: `{s}` is not an integer")));
+            for seed in seed0..seed0 + seeds {
+                let wall: f64 = std::env::var("CH5_PROBE_WALL")
+                    .map_or(0.01, |w| w.parse().unwrap_or_else(|_| panic!("CH5_PROBE_WALL: `{w}` is not a number")));
+                let mut spec = presets::oblique_ch5(p.atan(), 0.1, 800, 4000, wall, 0.03, seed);
                 spec.integrator = Method::VelocityVerlet;
                 spec.dt = 1e-3;
-                let spec = presets::with_folds(presets::stiffened(spec, factor), rule);
+                let mut spec = presets::with_folds(presets::stiffened(spec, factor), rule);
+                if let Some(dt) = std::env::var("CH5_PROBE_DT").ok() {
+                    spec.dt = dt.parse().unwrap_or_else(|_| panic!("CH5_PROBE_DT: `{dt}` is not a number"));
+                }
                 let start = std::time::Instant::now();
                 let out = spec.build().map_err(|e| e.to_string()).and_then(|mut sim| {
                     let rec =

@@ -18,7 +18,7 @@
 //!   printed), Δt = 10⁻³ R/c: the probe `probe_*` (Ψ₁ = 1, 3, one lattice), entry
 //!   `soft_runs_completing`.
 //! - **Stiff reading** (every spring ×`STIFF_FACTOR` = 9.54·10³/392 ≈ 24.3, so that E is the
-//!   text's 9.54·10³ m c²/R²; Δt = 10⁻³/√24.3 R/c; `FoldRule::Facing` for the folded wall):
+//!   text's 9.54·10³ m c²/R²; Δt = 10⁻³ R/c, economy `ch5_stiff_step`; `FoldRule::Facing` for the folded wall):
 //!   the sweep `stiff_*` that Figs 5.2, 5.4 and 5.7 are reduced from, and the Ch. 5.4 variants.
 //!
 //! **Why two readings.** In the bond-length reading every soft-wall impact tried blows up
@@ -33,11 +33,23 @@
 //! literal rule still fails there (session 7, `examples/ch5_stiffness_probe`).
 //!
 //! **Measured (stiff reading, `cargo run --release --example ch5_stiffness_probe -- 24.3 3 facing
-//! 0.5 4.5 10`, session 8).** Every impact completes, ≈ 7 s each, energy error ≤ 7·10⁻⁵,
+//! 0.5 4.5 10`, session 8, at Δt = 10⁻³/√24.3 R/c).** Every impact completes, ≈ 7 s each (≈ 1.2 s at
+//! `STIFF_DT`), energy error ≤ 7·10⁻⁵,
 //! contacts of 12–26 R/c; e = 0.66, 0.63, 0.68 at Ψ₁ = 0.5; 1.04, 1.16, 0.89 at 4.5; 0.94, 1.13,
 //! 0.90 at 10. The disk's centre goes ≈ 0.45 R down at Ψ₁ = 0.5, so |x_c − x_a| from the
 //! compression is ≈ 0.9 R rather than the text's 0.55 R; e at near-normal incidence is ≈ 0.66,
 //! below the text's e_α = 0.95.
+//!
+//! **Full fidelity (session 8, `restitution run fig5_02 fig5_04 fig5_07 --full`, 1492 runs, 2363 s
+//! of summed run time, 14 min on 2 cores).** 1198 of 1200 stiff-reading impacts complete (the two
+//! others stop with a disk point inside the wall at Δt = 2.03·10⁻⁴ R/c as well). The mean e rises
+//! monotonically from 0.60 (Ψ₁ = 0.25) to 0.975 ± 0.016 (Ψ₁ = 10): it approaches 1 without
+//! exceeding it and has no interior peak, while single impacts exceed 1 (4 % at Ψ₁ = 3, 44 % at
+//! 10, largest 1.41). At |v| = 0.01 c the mean e exceeds 1 from Ψ₁ = 3 on (2.3 at 10). Fixed
+//! v_n (Ψ₁ ≤ 2) keeps e ≤ 0.71; the 400 + 2000 system differs by +0.006 on average. Eq. 5.5
+//! with e_α = 0.95 lies 0.45 above the data (the measured e_α is 0.26–0.67). Entries:
+//! `e_rise`, `stiff_runs_completing`, `e_below_one_fixed_vn`, `small_system_similar` reproduced;
+//! `e_max`, `psi1_at_e_peak`, `theory_minus_data`, `peak_shift_slow` known deviations (full).
 //!
 //! **Theory.** Eq. 5.5 through Eqs. 5.3 (corrected, `theory::louge_tilt`), 5.4, 5.6, 5.7, 5.8
 //! (corrected) with the measured mean μ at each angle, e_α = 0.95, |x_c − x_a| = 0.55 R, for
@@ -50,7 +62,7 @@
 //!
 //! **Fidelities.** quick: the bond-length probe (2 failing runs, ≈ 3 s) and the stiff sweep at
 //! `shared::ch5::QUICK_PSI1` = 0.5, 4.5 × 2 lattices (≈ 30 s of CPU); full: the stiff sweep at
-//! `FULL_PSI1` (12 angles) × 100 lattices (≈ 1200 × 7 s ≈ 2.3 h of CPU) and the Ch. 5.4
+//! `FULL_PSI1` (12 angles) × 100 lattices and the Ch. 5.4
 //! variants in the stiff reading with [`VARIANT_SAMPLES`] lattices per angle (our choice; the
 //! text gives no count): fixed v_n = 0.1 c at the angles where the slide v_t t_c (t_c ≈ 25 R/c)
 //! stays on the 8R wall (Ψ₁ ≤ 2), the 400 + 2000 system, and |v| = 0.01 c.
@@ -136,11 +148,11 @@ impl Reproduction for Case {
         runs
     }
 
-    /// Full tier (the `ch5` pool's soft-wall runs are counted here): the stiff sweep ≈ 1200 × 7 s
-    /// (measured, module doc), the variants ≈ 50 × 7 s (fixed v_n), 120 × 3.5 s (400 + 2000) and
-    /// 120 × 14 s (0.01 c, estimated at twice the 0.1 c cost).
+    /// Full tier (the `ch5` pool's soft-wall runs are counted here): measured with
+    /// `--samples 20` (session 8): 532 runs, 892 s of summed run time, 1.68 s a run; the full plan
+    /// has 1492 runs.
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(1200.0 * 7.0 + 50.0 * 7.0 + 120.0 * 3.5 + 120.0 * 14.0)
+        Some(1.68 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = Outcome {

@@ -55,9 +55,9 @@ pub enum Reading {
     /// k = k_a m c²/ℓ² (the crate's reading, `scene::StiffnessUnit::BondLength`; E ≈ 392 m c²/R²),
     /// with Eq. 1.15 as printed (`FoldRule::Nearest`).
     BondLength,
-    /// Every spring constant ×[`STIFF_FACTOR`] (E = 9.54·10³ m c²/R², the text's number) and Δt
-    /// divided by √[`STIFF_FACTOR`] (`presets::stiffened`), with `FoldRule::Facing` for the soft
-    /// wall's folds (`presets::with_folds`).
+    /// Every spring constant ×[`STIFF_FACTOR`] (E = 9.54·10³ m c²/R², the text's number,
+    /// `presets::stiffened`) at Δt = [`STIFF_DT`], with `FoldRule::Facing` for the soft wall's
+    /// folds (`presets::with_folds`).
     Stiff,
 }
 
@@ -65,6 +65,12 @@ pub enum Reading {
 /// measured E in the bond-length reading, 9.54·10³ / 392 ≈ 24.3 (Ch. 4.1 and 5.1; fig4_03). The
 /// contact potential (a0, V0) is not scaled.
 pub const STIFF_FACTOR: f64 = super::DISSERTATION_E / super::RANDOM_LATTICE_E;
+
+/// The stiff reading's step, R/c: the bond-length reading's 10⁻³ R/c, not the 10⁻³/√F that
+/// `presets::stiffened` would give (which keeps ω Δt): ω Δt ≈ 0.15 for the stiffest springs is
+/// far inside velocity Verlet's limit of 2, and paired runs at 10⁻³/√F and 10⁻³ R/c differ in e by
+/// less than the samples scatter (economy `ch5_stiff_step`, REPORT.md). 5× cheaper.
+pub const STIFF_DT: f64 = 1e-3;
 
 /// [`scene`] in `reading`.
 pub fn scene_in(
@@ -78,7 +84,11 @@ pub fn scene_in(
     let s = scene(psi1, speed, points, wall, seed);
     match reading {
         Reading::BondLength => s,
-        Reading::Stiff => presets::with_folds(presets::stiffened(s, STIFF_FACTOR), FoldRule::Facing),
+        Reading::Stiff => {
+            let mut s = presets::with_folds(presets::stiffened(s, STIFF_FACTOR), FoldRule::Facing);
+            s.dt = STIFF_DT;
+            s
+        }
     }
 }
 

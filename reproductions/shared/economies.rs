@@ -52,6 +52,26 @@ pub const ECONOMIES: &[Economy] = &[
         status: Adopted,
     },
     Economy {
+        id: "ch5_stiff_step",
+        cases: &["fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+        instead: "Δt = 10⁻³ R/c in Ch. 5's stiff reading (`shared::ch5::STIFF_DT`, velocity Verlet; ω Δt ≈ 0.15 \
+                  for the disk's stiffest springs)",
+        of: "Δt = 10⁻³/√24.3 = 2.03·10⁻⁴ R/c, the step that keeps the bond-length reading's ω Δt \
+             (`presets::stiffened`)",
+        saves: "≈ 6.4× CPU: the 103 paired soft-wall impacts took 119 s against 758 s of summed run time (0.1 c); \
+                57 s against 377 s for 32 impacts at 0.01 c",
+        change: "paired by label over `restitution run fig5_02 --full --samples 20`'s first 201 runs (session 8): \
+                 soft wall at 0.1 c, Δe = −0.0008 ± 0.0027, Δμ = +0.0007 ± 0.0019 (n = 103, per-pair sd 0.027 \
+                 against a lattice-to-lattice sd of 0.10); fixed v_n Δe = −0.002 ± 0.004 (n = 33); 400 + 2000 \
+                 points +0.003 ± 0.003 (n = 32); 0.01 c −0.0001 ± 0.0000 (n = 32); largest energy error \
+                 1.4·10⁻³ against 1.3·10⁻⁴; the one failed run (400 + 2000, Ψ₁ = 0.5, sample 5) fails at both \
+                 steps. Hard wall (k_a^(w) = 10 k_a^(d), ×24.3), 15 impacts at Ψ₁ = 1 … 8: e equal to 4 digits",
+        evidence: "`restitution run fig5_02 --full --samples 20` at each step, runs paired by label; \
+                   `CH5_PROBE_WALL=10 CH5_PROBE_DT=… cargo run --release --example ch5_stiffness_probe -- 24.3 3 \
+                   facing 1 3 4.5 6 8` at 2.03·10⁻⁴ and 10⁻³ (session 8)",
+        status: Adopted,
+    },
+    Economy {
         id: "ch4_400_points",
         cases: &["fig4_05", "fig4_06", "fig4_07"],
         instead: "400 points in disk and wall",

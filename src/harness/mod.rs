@@ -53,14 +53,28 @@ pub const SIM_HASH: &str = env!("RESTITUTION_SIM_HASH");
 /// path that performs the same floating-point operations in the same order. Anything else
 /// must change the hash and rerun. `restitution verify-cache` reruns a sample of the cached
 /// runs and compares them with the cache bit for bit; run it after adding an entry.
-pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[(
-    "37f86177bcf47e63",
-    "session 7: forces::surface::FoldRule added (default `nearest` = Eq 1.15 as before, \
+pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
+    (
+        "37f86177bcf47e63",
+        "session 7: forces::surface::FoldRule added (default `nearest` = Eq 1.15 as before, \
      left out of the scene JSON); the nearest-spring classification moved into \
      SurfaceContact::pair_with with the same operations. Checked by the property test \
      facing_equals_nearest_where_nearest_holds and by `restitution verify-cache` over every \
      case with cached runs.",
-)];
+    ),
+    (
+        "a4ea7282d67798ca",
+        "session 7's last simulator before its review: the review (46bfba8e) edited only the unit-test \
+     module of src/forces/surface.rs (hash 201c09f416d8126b), and session 8's build.rs leaves \
+     unit-test modules out of the hash; no other line under the hashed files changed \
+     (`git diff 32121bbf -- src/` outside `mod tests`). Checked by `restitution verify-cache`.",
+    ),
+    (
+        "201c09f416d8126b",
+        "session 7's review commit (46bfba8e): the hash with its unit-test edits in \
+     src/forces/surface.rs; the same non-test code as a4ea7282d67798ca.",
+    ),
+];
 
 /// The rustc that built this binary (for the provenance footer).
 pub const RUSTC_VERSION: &str = env!("RESTITUTION_RUSTC_VERSION");
