@@ -6,13 +6,24 @@
 //! the text says e: we follow the text (discrepancy recorded in the notes).
 //!
 //! **Simulated.** Ch. 5.1's scene with the hard wall (`scene::presets::oblique_ch5`): 800-point
-//! random disk (k_a = 1, k_b = 10⁻³ k_a, bond-length units), 4000-point 8R × 2R wall at the same
-//! density with k_a^(w) = 10, k_b^(w) = 10⁻², sides and bottom fixed, δ = 0.03 R on both surfaces,
-//! a0 = 300/R, V0 = a0 m c² R/2, |v(0)| = 0.1 c with v_t = |v| sin γ, v_n = |v| cos γ,
-//! velocity Verlet at Δt = 10⁻³ R/c (`shared::ch5::METHOD`; the dissertation's 4th-order
-//! symplectic scheme, Forest–Ruth, gives the same e: below). The disk starts l_th + 0.005 R above the highest wall point, the
-//! contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`); μ is kept as a series
-//! (the caption's quantity).
+//! random disk (k_a = 1, k_b = 10⁻³ k_a), 4000-point 8R × 2R wall at the same density with
+//! k_a^(w) = 10, k_b^(w) = 10⁻², sides and bottom fixed, δ = 0.03 R on both surfaces, a0 = 300/R,
+//! V0 = a0 m c² R/2, |v(0)| = 0.1 c with v_t = |v| sin γ, v_n = |v| cos γ, in the stiff reading of
+//! Figs 5.2, 5.4 and 5.7 ([`READING`], `shared::ch5::Reading::Stiff`: every spring ×24.3 so that
+//! E = 9.54·10³ m c²/R², `FoldRule::Facing`), velocity Verlet (`shared::ch5::METHOD`) at
+//! 10⁻³/√24.3 R/c (at 10⁻³ R/c, the soft wall's economy, 59 of 1200 hard-wall impacts stopped
+//! with an energy error above 1 %: economy `ch5_stiff_step`). The disk starts l_th + 0.005 R above
+//! the highest wall point, the contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`);
+//! μ is kept as a series (the caption's quantity).
+//!
+//! **Full fidelity (session 8, `restitution run fig5_05 --full`, 1200 runs, 2770 s of summed run
+//! time).** 2 runs stop with an energy error above 1 %. The mean e is 0.92 at Ψ₁ = 0.25 and 0.5,
+//! 0.95 at 1, reaches 1 at Ψ₁ = 1.56 and rises steadily to 2.11 ± 0.14 at Ψ₁ = 10; the
+//! lattice-to-lattice sd grows from 0.1 to 1.4. So e exceeds 1, but early and gradually:
+//! `psi1_cross_one` and `e_spread_below_4` are known deviations, and `e_max` stays pending (its
+//! mean at Ψ₁ = 10 has se 0.14). In the bond-length reading (session 6: k_a read as
+//! k_a m c²/ℓ², Δt = 10⁻³ R/c, 63 of 1200 runs failing by penetration) the mean e rose from
+//! 0.62 to 1.08, reaching 1 at Ψ₁ = 7.2; that reading is not run any more.
 //!
 //! **Operational claims.** `e_max` = the largest mean e over Ψ₁ (must exceed 1);
 //! `psi1_cross_one` = the smallest Ψ₁ at which the mean e, linearly interpolated between
@@ -22,27 +33,32 @@
 //! **Contact size.** `contact_half_length_first` (no band: Ch. 5.2's 0.55 R is for the soft
 //! wall) = √(2R d) at the smallest Ψ₁, d = R − the lowest centre height (`shared::ch5::contact_half_length`).
 //!
-//! **Resolution.** e at grazing incidence scatters strongly between samples (sd 0.5–0.8 at
-//! Ψ₁ ≥ 6 for the 800-point disk: e = 0.45, 0.84, 1.48 at Ψ₁ = 6 for three seeds), so a quantity
+//! **Resolution.** e at grazing incidence scatters strongly between samples (sd 0.9–1.4 at
+//! Ψ₁ ≥ 6 in the stiff reading, 0.5–0.8 in the bond-length reading), so a quantity
 //! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
 //! otherwise it is `pending` with the measured standard error and the samples it would need.
 //!
-//! **Integrator (economy, session 6).** Velocity Verlet instead of Forest–Ruth at the same step,
-//! one force evaluation a step instead of three. Over the quick tier's 36 impacts, paired by scene:
+//! **Integrator (economy, session 6, measured in the bond-length reading).** Velocity Verlet
+//! instead of Forest–Ruth at the same step, one force evaluation a step instead of three. Over the
+//! quick tier's 36 impacts, paired by scene:
 //! Δe = −0.002 ± 0.002 (mean ± se, per-impact sd 0.010), largest relative energy error 4.7·10⁻⁴
 //! against Forest–Ruth's 5.8·10⁻⁴; run time 29 s against 190 s (the latter summed on a loaded
 //! machine); `e_spread_below_4` 0.119 against 0.11, the pending `e_max` and `psi1_cross_one` still
 //! pending.
 //!
-//! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 8 samples and 4.5, 6, 8 × 4 samples (≈ 0.8 s an impact,
-//! ≈ 30 s of CPU);
-//! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples = 1200 impacts
-//! ≈ 1000 s of CPU (0.8 s an impact, quick's mean).
+//! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 4 samples and 4.5, 6, 8 × 2 samples (≈ 2 s an impact,
+//! ≈ 35 s of CPU; no entry resolves, the test checks that the impacts complete);
+//! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples = 1200 impacts,
+//! 2770 s of summed run time (session 8, two processes on the 2 cores).
 //!
 //! **Reference data:** `reference-data/fig5_05.json`.
 
-use super::shared::ch5::{self as c5, HARD, SPEED};
+use super::shared::ch5::{self as c5, Reading, HARD, SPEED};
 use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+
+/// The reading of the spring constants (`shared::ch5::Reading`): the stiff reading, as Figs 5.2,
+/// 5.4 and 5.7 (module doc, "Readings").
+const READING: Reading = Reading::Stiff;
 
 /// Largest standard error of a mean e that a reported quantity may rest on: half the
 /// narrowest band (e_spread_below_4, 0.15) rounded down.
@@ -64,19 +80,20 @@ fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
         Some((x, se, n)) if se > SE_MAX => {
             let need = (n as f64 * (se / SE_MAX).powi(2)).ceil();
             Err(format!(
-                "the standard error of the mean e at Ψ₁ = {x} is {se:.3} with {n} samples (> {SE_MAX}): about {need} samples per angle would resolve it (≈ 0.8 s an impact)"
+                "the standard error of the mean e at Ψ₁ = {x} is {se:.3} with {n} samples (> {SE_MAX}): about {need} samples per angle would resolve it (≈ 2 s an impact)"
             ))
         }
         _ => Ok(()),
     }
 }
 
-/// (Ψ₁, samples) of the sweep. Quick: 8 samples below Ψ₁ = 4 (where 6 suffice for
-/// `e_spread_below_4`), 4 above (where ≈ 80 would be needed, see the module docs).
+/// (Ψ₁, samples) of the sweep. Quick: 4 samples below Ψ₁ = 4, 2 above: in the stiff reading no
+/// entry resolves at quick fidelity (≈ 33 samples at Ψ₁ = 3 would, module doc), so the quick
+/// tier checks that the impacts complete and reports the unresolved values.
 fn psi1(cfg: &RunConfig) -> Vec<(f64, u64)> {
     match cfg.fidelity {
         Fidelity::Quick => {
-            let (low, high) = (cfg.samples_or(8) as u64, cfg.samples_or(4) as u64);
+            let (low, high) = (cfg.samples_or(4) as u64, cfg.samples_or(2) as u64);
             vec![(1.0, low), (2.0, low), (3.0, low), (4.5, high), (6.0, high), (8.0, high)]
         }
         Fidelity::Full => c5::FULL_PSI1.iter().map(|&p| (p, cfg.samples_or(100) as u64)).collect(),
@@ -100,14 +117,14 @@ impl Reproduction for Case {
         psi1(cfg)
             .into_iter()
             .flat_map(|(p, n)| (0..n).map(move |k| (p, k)))
-            .map(|(p, k)| c5::run("hard", HARD, p, SPEED, k, cfg))
+            .map(|(p, k)| c5::run_in(READING, "hard", (HARD, p, SPEED), c5::POINTS, k, cfg))
             .collect()
     }
 
-    /// Full tier not cached: every full run at the quick tier's mean ≈ 0.8 s of CPU an impact
+    /// Full tier when not cached: the session-8 full run's 2770 s / 1200 ≈ 2.3 s an impact
     /// (module doc).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(0.8 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+        Some(2.3 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = Outcome {

@@ -163,3 +163,76 @@ proptest! {
         }
     }
 }
+
+/// ẍ = −ω_s² x − ω_f² x on one coordinate, split into a slow (ω_s = 1) and a fast (ω_f = 10)
+/// part for r-RESPA.
+struct TwoScale;
+
+impl Dynamics for TwoScale {
+    fn accelerations(&mut self, _t: f64, s: &State, a: &mut [f64]) -> Result<(), restitution::error::Fault> {
+        a[0] = -101.0 * s.q[0];
+        Ok(())
+    }
+    fn slow_accelerations(&mut self, _t: f64, s: &State, a: &mut [f64]) -> Result<(), restitution::error::Fault> {
+        a[0] = -s.q[0];
+        Ok(())
+    }
+    fn fast_accelerations(&mut self, _t: f64, s: &State, a: &mut [f64]) -> Result<(), restitution::error::Fault> {
+        a[0] = -100.0 * s.q[0];
+        Ok(())
+    }
+}
+
+/// Largest relative energy error of `method` on [`TwoScale`] over `steps` steps of `h`.
+fn two_scale_energy_error(method: Method, h: f64, steps: usize) -> f64 {
+    let mut s = State::with_dim(1);
+    s.q[0] = 1.0;
+    let energy = |s: &State| 0.5 * s.v[0] * s.v[0] + 0.5 * 101.0 * s.q[0] * s.q[0];
+    let e0 = energy(&s);
+    let mut st = Stepper::with_dim(method, 1);
+    let mut worst: f64 = 0.0;
+    for _ in 0..steps {
+        st.step(&mut TwoScale, &mut s, h).unwrap();
+        worst = worst.max(((energy(&s) - e0) / e0).abs());
+    }
+    worst
+}
+
+/// r-RESPA takes the step the slow force allows: at h = 0.22 (ω h = 2.2 for the whole force,
+/// beyond velocity Verlet's limit of 2) velocity Verlet blows up, while r-RESPA with 10 fast
+/// substeps (ω_f h/10 = 0.22) keeps the energy within a few per cent, and converges at
+/// second order in h.
+#[test]
+fn respa_steps_past_the_fast_force_limit() {
+    let vv = two_scale_energy_error(Method::VelocityVerlet, 0.22, 400);
+    let respa = two_scale_energy_error(Method::Respa { inner: 10 }, 0.22, 400);
+    assert!(vv > 10.0, "velocity Verlet should blow up at ω h = 2.2, energy error {vv}");
+    assert!(respa < 0.05, "r-RESPA energy error {respa}");
+    let (coarse, fine) = (
+        two_scale_energy_error(Method::Respa { inner: 10 }, 0.02, 2000),
+        two_scale_energy_error(Method::Respa { inner: 10 }, 0.01, 4000),
+    );
+    let order = (coarse / fine).log2();
+    assert!((1.7..2.3).contains(&order), "r-RESPA energy error order {order} ({coarse:e} → {fine:e})");
+}
+
+/// Without walls or contacts a spring network has no fast force, and r-RESPA is velocity
+/// Verlet whatever its substeps (to rounding).
+#[test]
+fn respa_without_fast_forces_is_velocity_verlet() {
+    let (mut m1, mut s1) = ring(10, 3, 2.0);
+    let (mut m2, mut s2) = ring(10, 3, 2.0);
+    run(Method::VelocityVerlet, &mut m1, &mut s1, 0.01, 300);
+    run(Method::Respa { inner: 3 }, &mut m2, &mut s2, 0.01, 300);
+    let d = s1.q.iter().zip(&s2.q).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(d < 1e-12, "largest position difference {d:e}");
+}
+
+#[test]
+fn respa_names_parse_and_print() {
+    assert_eq!(Method::parse("respa3"), Some(Method::Respa { inner: 3 }));
+    assert_eq!(Method::parse("respa0"), None);
+    assert_eq!(Method::Respa { inner: 4 }.to_string(), "respa4");
+    let json = serde_json::to_string(&Method::Respa { inner: 2 }).unwrap();
+    assert_eq!(serde_json::from_str::<Method>(&json).unwrap(), Method::Respa { inner: 2 });
+}

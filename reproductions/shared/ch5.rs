@@ -56,7 +56,8 @@ pub enum Reading {
     /// with Eq. 1.15 as printed (`FoldRule::Nearest`).
     BondLength,
     /// Every spring constant ×[`STIFF_FACTOR`] (E = 9.54·10³ m c²/R², the text's number,
-    /// `presets::stiffened`) at Δt = [`STIFF_DT`], with `FoldRule::Facing` for the soft wall's
+    /// `presets::stiffened`) at Δt = [`STIFF_DT`] on soft walls (10⁻³/√F R/c on walls at least as
+    /// hard as the disk), with `FoldRule::Facing` for the soft wall's
     /// folds (`presets::with_folds`).
     Stiff,
 }
@@ -66,10 +67,12 @@ pub enum Reading {
 /// contact potential (a0, V0) is not scaled.
 pub const STIFF_FACTOR: f64 = super::DISSERTATION_E / super::RANDOM_LATTICE_E;
 
-/// The stiff reading's step, R/c: the bond-length reading's 10⁻³ R/c, not the 10⁻³/√F that
-/// `presets::stiffened` would give (which keeps ω Δt): ω Δt ≈ 0.15 for the stiffest springs is
-/// far inside velocity Verlet's limit of 2, and paired runs at 10⁻³/√F and 10⁻³ R/c differ in e by
-/// less than the samples scatter (economy `ch5_stiff_step`, REPORT.md). 5× cheaper.
+/// The stiff reading's step on a wall softer than the disk, R/c: the bond-length reading's
+/// 10⁻³ R/c, not the 10⁻³/√F that `presets::stiffened` gives (which keeps ω Δt): ω Δt ≈ 0.15 for
+/// the disk's springs, and paired soft-wall runs at 10⁻³/√F and 10⁻³ R/c differ in e by less than
+/// the samples scatter (economy `ch5_stiff_step`, REPORT.md), 6× cheaper. Walls at least as hard
+/// as the disk keep `stiffened`'s step: on fig5_05's hard wall (k_a^(w) = 10 k_a^(d), ω Δt ≈ 0.5
+/// at 10⁻³ R/c) 59 of 1200 impacts stopped with an energy error above 1 %, 40 of them at Ψ₁ ≤ 1.
 pub const STIFF_DT: f64 = 1e-3;
 
 /// [`scene`] in `reading`.
@@ -86,7 +89,9 @@ pub fn scene_in(
         Reading::BondLength => s,
         Reading::Stiff => {
             let mut s = presets::with_folds(presets::stiffened(s, STIFF_FACTOR), FoldRule::Facing);
-            s.dt = STIFF_DT;
+            if wall < 1.0 {
+                s.dt = STIFF_DT;
+            }
             s
         }
     }

@@ -53,9 +53,9 @@ pub const ECONOMIES: &[Economy] = &[
     },
     Economy {
         id: "ch5_stiff_step",
-        cases: &["fig5_02", "fig5_04", "fig5_05", "fig5_07"],
-        instead: "Δt = 10⁻³ R/c in Ch. 5's stiff reading (`shared::ch5::STIFF_DT`, velocity Verlet; ω Δt ≈ 0.15 \
-                  for the disk's stiffest springs)",
+        cases: &["fig5_02", "fig5_04", "fig5_07"],
+        instead: "Δt = 10⁻³ R/c in Ch. 5's stiff reading on the soft wall (`shared::ch5::STIFF_DT`, velocity \
+                  Verlet; ω Δt ≈ 0.15 for the disk's stiffest springs)",
         of: "Δt = 10⁻³/√24.3 = 2.03·10⁻⁴ R/c, the step that keeps the bond-length reading's ω Δt \
              (`presets::stiffened`)",
         saves: "≈ 6.4× CPU: the 103 paired soft-wall impacts took 119 s against 758 s of summed run time (0.1 c); \
@@ -65,11 +65,32 @@ pub const ECONOMIES: &[Economy] = &[
                  against a lattice-to-lattice sd of 0.10); fixed v_n Δe = −0.002 ± 0.004 (n = 33); 400 + 2000 \
                  points +0.003 ± 0.003 (n = 32); 0.01 c −0.0001 ± 0.0000 (n = 32); largest energy error \
                  1.4·10⁻³ against 1.3·10⁻⁴; the one failed run (400 + 2000, Ψ₁ = 0.5, sample 5) fails at both \
-                 steps. Hard wall (k_a^(w) = 10 k_a^(d), ×24.3), 15 impacts at Ψ₁ = 1 … 8: e equal to 4 digits",
+                 steps. Not for the hard wall (k_a^(w) = 10 k_a^(d), ×24.3, ω Δt ≈ 0.5): 15 probe impacts at \
+                 Ψ₁ = 1 … 8 gave e equal to 4 digits, but fig5_05's full tier at 10⁻³ R/c had 59 of 1200 impacts \
+                 stop with an energy error above 1 %, 40 of them at Ψ₁ ≤ 1, so fig5_05 keeps 10⁻³/√24.3 R/c",
         evidence: "`restitution run fig5_02 --full --samples 20` at each step, runs paired by label; \
                    `CH5_PROBE_WALL=10 CH5_PROBE_DT=… cargo run --release --example ch5_stiffness_probe -- 24.3 3 \
-                   facing 1 3 4.5 6 8` at 2.03·10⁻⁴ and 10⁻³ (session 8)",
+                   facing 1 3 4.5 6 8` at 2.03·10⁻⁴ and 10⁻³; `restitution run fig5_05 --full` at 10⁻³ (session 8)",
         status: Adopted,
+    },
+    Economy {
+        id: "ch4_respa",
+        cases: &["fig4_05", "fig4_06", "fig4_07"],
+        instead: "impulse r-RESPA (`integrate::Method::Respa { inner: 3 }`): springs on Δt = 3·10⁻³ R/c, walls \
+                  and the disk–wall contact (Eq 1.15) on 3 substeps of 10⁻³ R/c",
+        of: "velocity Verlet at Δt = 10⁻³ R/c for every force (`shared::ch4::{METHOD, DT}`)",
+        saves: "≈ 1.2× at most: the quick tier's 108 Ch. 4 impacts took 39.5 s of summed run time against 46.0 s \
+                (the latter from the committed cache, measured on a less loaded machine): the contact is too \
+                large a part of a step's work for three contact evaluations a step to pay",
+        change: "paired by label over the 108 quick impacts: Δe = +0.007 ± 0.004, Δβ = −0.001 ± 0.013, largest \
+                 energy error 1.4·10⁻³ against 7·10⁻⁴; fig4_05's `e_error_from_energy` 0.0112, outside its band \
+                 of 0.01 (velocity Verlet at 3·10⁻³ for every force: 0.013): the energy error at 3·10⁻³ comes from \
+                 the springs, not from the contact",
+        evidence:
+            "`restitution run fig4_05 fig4_06 fig4_07 --quick` with `shared::ch4::METHOD` = `Respa { inner: 3 }`, \
+                   `DT` = 3·10⁻³, runs paired by label with the committed cache (session 8); the integrator's \
+                   tests in tests/integrators.rs (`respa_*`)",
+        status: Rejected,
     },
     Economy {
         id: "ch4_400_points",

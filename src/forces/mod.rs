@@ -167,13 +167,60 @@ impl Model {
     }
 }
 
+impl Model {
+    /// The slow forces of multiple time stepping (`integrate::Method::Respa`): springs and
+    /// body forces, overwriting `f`.
+    fn accumulate_slow(&self, s: &State, f: &mut [f64]) {
+        f.fill(0.0);
+        self.springs.add_forces(&s.q, &s.v, f);
+        for b in &self.body_forces {
+            b.add_forces(f);
+        }
+    }
+
+    /// The fast forces: walls and disk–wall contacts (Eq 1.15), overwriting `f`; records the
+    /// interaction as [`Model::accumulate`] does.
+    fn accumulate_fast(&mut self, s: &State, f: &mut [f64]) -> Result<(), Fault> {
+        f.fill(0.0);
+        let mut it = Interaction::default();
+        for w in &self.walls {
+            it.force[1] += w.add_forces(&s.q, f).0;
+        }
+        for c in &mut self.contacts {
+            let sum = c.add_forces(&s.q, f)?;
+            it.force[0] += sum.force_on_disk[0];
+            it.force[1] += sum.force_on_disk[1];
+            it.active += sum.active;
+        }
+        self.last = it;
+        Ok(())
+    }
+
+    /// Forces to accelerations, in place (0 for fixed points).
+    fn scale_by_inverse_mass(&self, a: &mut [f64]) {
+        for (a, w) in a.iter_mut().zip(&self.inv_mass) {
+            *a *= w;
+        }
+    }
+}
+
 impl Dynamics for Model {
     fn accelerations(&mut self, _t: f64, s: &State, a: &mut [f64]) -> Result<(), Fault> {
         // Forces straight into the acceleration buffer, then one scaling pass.
         self.accumulate(s, a)?;
-        for (a, w) in a.iter_mut().zip(&self.inv_mass) {
-            *a *= w;
-        }
+        self.scale_by_inverse_mass(a);
+        Ok(())
+    }
+
+    fn slow_accelerations(&mut self, _t: f64, s: &State, a: &mut [f64]) -> Result<(), Fault> {
+        self.accumulate_slow(s, a);
+        self.scale_by_inverse_mass(a);
+        Ok(())
+    }
+
+    fn fast_accelerations(&mut self, _t: f64, s: &State, a: &mut [f64]) -> Result<(), Fault> {
+        self.accumulate_fast(s, a)?;
+        self.scale_by_inverse_mass(a);
         Ok(())
     }
 }

@@ -74,6 +74,13 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
         "session 7's review commit (46bfba8e): the hash with its unit-test edits in \
      src/forces/surface.rs; the same non-test code as a4ea7282d67798ca.",
     ),
+    (
+        "2a9ab3ba47c146ea",
+        "session 8, before r-RESPA: integrate::Method::Respa and the Dynamics slow/fast split \
+     were added (a new variant and default trait methods; velocity Verlet, Forest–Ruth, PEFRL \
+     and RK4 step as before); forces::Model's acceleration scaling moved into a helper with \
+     the same operations. Checked by `restitution verify-cache`.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

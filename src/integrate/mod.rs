@@ -7,11 +7,20 @@
 //! | `VelocityVerlet` | 2 | 1 (first-same-as-last) | yes | Swope et al., J. Chem. Phys. 76, 637 (1982) |
 //! | `ForestRuth` | 4 | 3 | yes | Forest & Ruth, Physica D 43, 105 (1990); Yoshida, Phys. Lett. A 150, 262 (1990) — the dissertation's "fourth order symplectic" (Ch. 3–5) |
 //! | `Pefrl` | 4 | 4 | yes | Omelyan, Mryglod & Folk, Comput. Phys. Commun. 146, 188 (2002), position-extended Forest–Ruth-like; error constant ~100× smaller than Forest–Ruth |
+//! | `Respa { inner }` | 2 | 1 slow + `inner` fast | yes | Tuckerman, Berne & Martyna, J. Chem. Phys. 97, 1990 (1992), impulse r-RESPA: velocity Verlet at Δt for the slow forces around `inner` velocity Verlet substeps of Δt/`inner` for the fast ones |
 //!
 //! The symplectic schemes are compositions of drifts (x += c h v) and kicks
 //! (v += d h a(x, v)). With velocity-dependent forces (dashpots, Eq 6.2) the kick uses the
 //! velocity at the start of the kick; the scheme is then no longer symplectic, which is
 //! harmless for the damped static scenes that use dashpots.
+//!
+//! **Multiple time stepping.** `Respa` splits the forces through
+//! [`Dynamics::slow_accelerations`] and [`Dynamics::fast_accelerations`]: for the spring
+//! networks (`forces::Model`) the springs and body forces are slow and the walls and
+//! disk–wall contacts (Eq 1.15, the stiff, fast-varying part) are fast. A step is a half kick
+//! with the slow forces, `inner` velocity Verlet substeps with the fast ones, and a half kick
+//! with the slow forces at the new positions. A `Dynamics` without a split (everything slow)
+//! integrates as velocity Verlet at Δt.
 
 mod state;
 pub use state::{deinterleave, interleave, Split, State};
@@ -24,6 +33,18 @@ pub trait Dynamics {
     /// Writes the accelerations of every coordinate of `state` into `a` (overwriting it;
     /// `a.len() == state.dim()`).
     fn accelerations(&mut self, t: f64, state: &State, a: &mut [f64]) -> Result<(), Fault>;
+
+    /// The slow part of [`Dynamics::accelerations`] for multiple time stepping
+    /// ([`Method::Respa`]), overwriting `a`; slow + fast = all. Default: everything.
+    fn slow_accelerations(&mut self, t: f64, state: &State, a: &mut [f64]) -> Result<(), Fault> {
+        self.accelerations(t, state, a)
+    }
+
+    /// The fast part of [`Dynamics::accelerations`] (overwriting `a`). Default: nothing.
+    fn fast_accelerations(&mut self, _t: f64, _state: &State, a: &mut [f64]) -> Result<(), Fault> {
+        a.fill(0.0);
+        Ok(())
+    }
 }
 
 /// The integration scheme.
@@ -38,26 +59,33 @@ pub enum Method {
     ForestRuth,
     /// Omelyan–Mryglod–Folk PEFRL 4th-order symplectic (4 stages, smaller error constant).
     Pefrl,
+    /// Impulse r-RESPA (2nd order, symplectic): velocity Verlet at the step for the slow forces,
+    /// `inner` substeps for the fast ones (module doc). JSON: `{"respa": {"inner": 3}}`.
+    Respa {
+        /// Fast substeps per step (≥ 1; 1 is velocity Verlet).
+        inner: u32,
+    },
 }
 
 impl Method {
-    /// All methods, for sweeps.
+    /// All single-step methods, for sweeps (not [`Method::Respa`], which needs a force split).
     pub const ALL: [Method; 4] = [Method::Rk4, Method::VelocityVerlet, Method::ForestRuth, Method::Pefrl];
 
     /// Order of accuracy.
     pub fn order(self) -> u32 {
         match self {
-            Method::VelocityVerlet => 2,
+            Method::VelocityVerlet | Method::Respa { .. } => 2,
             _ => 4,
         }
     }
 
-    /// Force evaluations per step (velocity Verlet reuses the last one).
+    /// Force evaluations per step (velocity Verlet reuses the last one; r-RESPA counts its one
+    /// slow evaluation, the `inner` fast ones being a small part of the work on a spring network).
     pub fn force_evaluations(self) -> u32 {
         match self {
             Method::Rk4 | Method::Pefrl => 4,
             Method::ForestRuth => 3,
-            Method::VelocityVerlet => 1,
+            Method::VelocityVerlet | Method::Respa { .. } => 1,
         }
     }
 
@@ -73,11 +101,16 @@ impl Method {
             Method::VelocityVerlet => "velocity_verlet",
             Method::ForestRuth => "forest_ruth",
             Method::Pefrl => "pefrl",
+            Method::Respa { .. } => "respa",
         }
     }
 
-    /// Parses a CLI/JSON name (`rk4`, `velocity_verlet`/`vv`, `forest_ruth`/`fr`, `pefrl`).
+    /// Parses a CLI/JSON name (`rk4`, `velocity_verlet`/`vv`, `forest_ruth`/`fr`, `pefrl`,
+    /// `respa<K>` for r-RESPA with K ≥ 1 fast substeps, e.g. `respa3`).
     pub fn parse(s: &str) -> Option<Method> {
+        if let Some(k) = s.strip_prefix("respa") {
+            return k.parse().ok().filter(|&inner| inner >= 1).map(|inner| Method::Respa { inner });
+        }
         match s {
             "rk4" => Some(Method::Rk4),
             "velocity_verlet" | "vv" | "verlet" => Some(Method::VelocityVerlet),
@@ -114,7 +147,10 @@ impl Method {
 
 impl std::fmt::Display for Method {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
+        match self {
+            Method::Respa { inner } => write!(f, "respa{inner}"),
+            m => f.write_str(m.name()),
+        }
     }
 }
 
@@ -124,7 +160,9 @@ impl std::fmt::Display for Method {
 pub struct Stepper {
     method: Method,
     a: Vec<f64>,
-    /// Velocity Verlet: `a` holds a(x_n) from the previous step.
+    /// r-RESPA: the fast accelerations (empty for the other methods).
+    fast: Vec<f64>,
+    /// Velocity Verlet and r-RESPA: `a` (and `fast`) hold a(x_n) from the previous step.
     cached: bool,
     // RK4 scratch: stage state and accumulated increments.
     k: Option<Box<Rk4Scratch>>,
@@ -147,7 +185,8 @@ impl Stepper {
     pub fn with_dim(method: Method, dim: usize) -> Self {
         let k = (method == Method::Rk4)
             .then(|| Box::new(Rk4Scratch { stage: State::with_dim(dim), dq: vec![0.0; dim], dv: vec![0.0; dim] }));
-        Self { method, a: vec![0.0; dim], cached: false, k }
+        let fast = if matches!(method, Method::Respa { .. }) { vec![0.0; dim] } else { Vec::new() };
+        Self { method, a: vec![0.0; dim], fast, cached: false, k }
     }
 
     /// The method.
@@ -167,7 +206,36 @@ impl Stepper {
             Method::VelocityVerlet => self.step_verlet(dynamics, s, dt),
             Method::Rk4 => self.step_rk4(dynamics, s, dt),
             Method::ForestRuth | Method::Pefrl => self.step_composition(dynamics, s, dt),
+            Method::Respa { inner } => self.step_respa(dynamics, s, dt, inner.max(1)),
         }
+    }
+
+    /// Impulse r-RESPA: slow half kick, `k` velocity Verlet substeps of h/k with the fast
+    /// forces, slow half kick at the new positions (module doc).
+    fn step_respa<D: Dynamics + ?Sized>(&mut self, d: &mut D, s: &mut State, h: f64, k: u32) -> Result<(), Fault> {
+        if !self.cached {
+            d.slow_accelerations(s.t, s, &mut self.a)?;
+            d.fast_accelerations(s.t, s, &mut self.fast)?;
+        }
+        self.cached = false;
+        let hh = 0.5 * h;
+        axpy(&mut s.v, &self.a, hh);
+        let (t0, dl) = (s.t, h / f64::from(k));
+        let half = 0.5 * dl;
+        for j in 1..=k {
+            for ((q, v), a) in s.q.iter_mut().zip(s.v.iter_mut()).zip(&self.fast) {
+                *v += half * a;
+                *q += dl * *v;
+            }
+            s.t = t0 + f64::from(j) * dl;
+            d.fast_accelerations(s.t, s, &mut self.fast)?;
+            axpy(&mut s.v, &self.fast, half);
+        }
+        s.t = t0 + h;
+        d.slow_accelerations(s.t, s, &mut self.a)?;
+        axpy(&mut s.v, &self.a, hh);
+        self.cached = true;
+        Ok(())
     }
 
     fn step_verlet<D: Dynamics + ?Sized>(&mut self, d: &mut D, s: &mut State, h: f64) -> Result<(), Fault> {
