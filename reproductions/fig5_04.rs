@@ -23,7 +23,7 @@
 //! Full fidelity (session 8, 12 angles × 100 lattices): μ rises from 0.09 to 0.358 at Ψ₁ = 2 and 3
 //! and stays at 0.34–0.35 up to Ψ₁ = 10: `psi1_at_mu_peak` = 2 (reproduced, at the band's edge;
 //! a plateau more than a peak); the Eq. 5.10 fit gives ζ = 2.0, η_tρ = 0.254 c/R with χ²/dof = 61
-//! (known deviations: the form cannot follow a rise to a plateau).
+//! (known deviations: the fitted curve peaks near Ψ₁ = 4.5 and falls where the data level off).
 //!
 //! **Fidelities.** As `fig5_02` (the same runs).
 //!
