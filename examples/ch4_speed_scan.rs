@@ -38,7 +38,8 @@ fn main() {
     let samples: u64 = args.next().map(|s| s.parse().expect("samples: an integer")).unwrap_or(3);
     let tans = list(args.next(), &[0.1, 0.15, 0.25, 0.4, 1.0, 2.0]);
     let dt: Option<f64> = args.next().map(|s| s.parse().expect("dt: a number, R/c"));
-    let method = args.next().map(|s| restitution::integrate::Method::parse(&s).expect("method: rk4, vv, fr or pefrl"));
+    let method =
+        args.next().map(|s| restitution::integrate::Method::parse(&s).expect("method: rk4, vv, fr, pefrl or respa<K>"));
     let factor: f64 = args.next().map_or(1.0, |s| s.parse().expect("F: a number"));
     assert!(factor.is_finite() && factor > 0.0, "F must be finite and > 0, got {factor}");
     let jobs: Vec<(f64, f64, u64)> =

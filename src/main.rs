@@ -203,7 +203,7 @@ enum Preset {
         /// R / d0 (20 gives 1459 points).
         #[arg(long, default_value_t = 20.0)]
         radius_over_d0: f64,
-        /// Integrator: rk4, velocity_verlet, forest_ruth, pefrl.
+        /// Integrator: rk4, velocity_verlet, forest_ruth, pefrl, respa<K> (r-RESPA, K fast substeps).
         #[arg(long, default_value = "rk4")]
         integrator: String,
         /// Time step, R/c (default: the dissertation's 1.6e-3 sqrt(m/κ)).
@@ -614,7 +614,7 @@ fn dispatch(cmd: Command) -> Res<()> {
                     let m = Method::parse(&integrator).ok_or_else(|| {
                         ParamError::new(
                             "--integrator",
-                            format!("unknown integrator `{integrator}` (rk4, velocity_verlet, forest_ruth, pefrl)"),
+                            format!("unknown integrator `{integrator}` (rk4, velocity_verlet, forest_ruth, pefrl, respa<K>)"),
                         )
                     })?;
                     let dt = dt.unwrap_or(presets::model_a_dt(radius_over_d0));

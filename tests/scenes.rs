@@ -63,6 +63,9 @@ fn bad_parameters_are_named() {
     assert!(err.contains("`dt`"), "{err}");
     spec.dt = -1.0;
     assert!(spec.build().unwrap_err().to_string().contains("`dt`"));
+    let spec = small_model_a(0.1, Method::Respa { inner: 0 }, 1e-3);
+    let err = spec.build().unwrap_err().to_string();
+    assert!(err.contains("`integrator.respa.inner`"), "{err}");
     let mut spec = small_model_a(0.1, Method::Rk4, 1e-3);
     spec.bodies[0].lattice = LatticeSpec::TriangularDisk { radius_over_d0: -2.0, theta: 0.0 };
     let err = spec.build().unwrap_err().to_string();

@@ -79,17 +79,20 @@ pub const ECONOMIES: &[Economy] = &[
         instead: "impulse r-RESPA (`integrate::Method::Respa { inner: 3 }`): springs on Δt = 3·10⁻³ R/c, walls \
                   and the disk–wall contact (Eq 1.15) on 3 substeps of 10⁻³ R/c",
         of: "velocity Verlet at Δt = 10⁻³ R/c for every force (`shared::ch4::{METHOD, DT}`)",
-        saves: "≈ 1.2× at most: the quick tier's 108 Ch. 4 impacts took 39.5 s of summed run time against 46.0 s \
-                (the latter from the committed cache, measured on a less loaded machine): the contact is too \
-                large a part of a step's work for three contact evaluations a step to pay",
+        saves: "≈ 1.7× CPU on an idle machine: 24 impacts (`ch4_speed_scan -- 0.1 12 0.4,2 3e-3 respa3`) took \
+                5.9 s of CPU against 9.3–10.4 s for velocity Verlet at 10⁻³ R/c and 3.4 s for velocity Verlet at \
+                3·10⁻³: the walls and the contact are ≈ 35 % of a step's work, so their three evaluations a step \
+                eat most of the saving (the quick tier's summed run times, 39.5 s against 46.0 s, were taken on a \
+                loaded machine)",
         change: "paired by label over the 108 quick impacts: Δe = +0.007 ± 0.004, Δβ = −0.001 ± 0.013, largest \
                  energy error 1.4·10⁻³ against 7·10⁻⁴; fig4_05's `e_error_from_energy` 0.0112, outside its band \
                  of 0.01 (velocity Verlet at 3·10⁻³ for every force: 0.013): the energy error at 3·10⁻³ comes from \
                  the springs, not from the contact",
         evidence:
             "`restitution run fig4_05 fig4_06 fig4_07 --quick` with `shared::ch4::METHOD` = `Respa { inner: 3 }`, \
-                   `DT` = 3·10⁻³, runs paired by label with the committed cache (session 8); the integrator's \
-                   tests in tests/integrators.rs (`respa_*`)",
+                   `DT` = 3·10⁻³, runs paired by label with the committed cache; `cargo run --release --example \
+                   ch4_speed_scan -- 0.1 12 0.4,2 <dt> <vv|respa3>` timed with /usr/bin/time (session 8); the \
+                   integrator's tests in tests/integrators.rs (`respa_*`)",
         status: Rejected,
     },
     Economy {

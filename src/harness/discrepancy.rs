@@ -52,17 +52,18 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   the contact's FoldRule::Facing, every impact completes and mean e over Ψ₁ = 0.5, 1, 2, 3, 4.5, 6, \
                   8 is 0.66, 0.68, 0.80, 0.95, 1.01, 1.00, 0.99 (single impacts up to 1.24), μ is 0.17, 0.24, \
                   0.40, 0.34, 0.33, 0.33, 0.33: e rising to about 1 near Ψ₁ = 4.5–6 and a μ peak at small Ψ₁, as in \
-                  Figs 5.2 and 5.4. At F = 1 the same scene sinks the disk 1.4–1.8 R into the 2 R wall (e ≈ 0.24, \
+                  Figs 5.2 and 5.4 (4-lattice noise: the full sweep's mean e stays below 1, below). At F = 1 the same scene sinks the disk 1.4–1.8 R into the 2 R wall (e ≈ 0.24, \
                   contact ≈ 140 R/c). Session 8 scanned F on both chapters (2 lattices per point): Ch. 5's e at \
                   Ψ₁ = 0.5 and 4.5 is 0.28/0.21 at F = 2 (the disk sinks through the wall), 0.35/0.80 at F = 4, \
                   0.47/0.87 at F = 8, 0.66/1.03 at F = 24.3; Ch. 4's scene at F = 24.3 (12 lattices, \
                   examples/ch4_speed_scan … 24.3) gives e = 0.93, 0.91, 0.89, 0.88, 0.96, 0.95 at cot γ = 10, \
                   6.7, 4, 2.5, 1, 0.4 (the text's plateau is 0.8; ours at F = 1 is 0.70) and β ≈ −0.7 at \
                   cot γ ≥ 4 (the text's β0 = 0.56), and its grazing impacts (cot γ = 0.1) penetrate. No single \
-                  factor serves both chapters: Ch. 4's e plateau asks for F ≈ 2, Ch. 5's rise above 1 for \
-                  F ≳ 20. The Ch. 4 cases keep the bond-length reading; Figs 5.2, 5.4, 5.5 and 5.7 run in the stiff \
-                  reading (F = 9.54·10³/392, `shared::ch5::Reading::Stiff`, at Δt = 10⁻³ R/c, economy \
-                  `ch5_stiff_step`), and fig5_02 keeps a bond-length probe that tests the failure.",
+                  factor serves both chapters: Ch. 4's e plateau asks for F ≈ 2, Ch. 5's e near 1 at large Ψ₁ for \
+                  F ≳ 20 (at F = 24.3 the full sweep's mean e rises to 0.975 at Ψ₁ = 10 without exceeding 1, \
+                  while single impacts reach 1.41; fig5_02). The Ch. 4 cases keep the bond-length reading; Figs 5.2, 5.4, 5.5 and 5.7 run in the stiff \
+                  reading (F = 9.54·10³/392, `shared::ch5::Reading::Stiff`, at Δt = 10⁻³ R/c on the soft wall, \
+                  economy `ch5_stiff_step`, and 10⁻³/√F on the hard wall), and fig5_02 keeps a bond-length probe that tests the failure.",
         affects: &["fig4_03", "fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {

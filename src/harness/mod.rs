@@ -81,6 +81,11 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      and RK4 step as before); forces::Model's acceleration scaling moved into a helper with \
      the same operations. Checked by `restitution verify-cache`.",
     ),
+    (
+        "d0df7cb5fffb46d3",
+        "session 8, r-RESPA before its input check: SceneSpec::validate now rejects \
+     `integrator.respa.inner` = 0; no valid scene runs differently.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

@@ -314,6 +314,9 @@ impl SceneSpec {
     /// Validates everything that can be checked without building.
     pub fn validate(&self) -> Result<(), ParamError> {
         positive("dt", self.dt)?;
+        if let crate::integrate::Method::Respa { inner } = self.integrator {
+            check("integrator.respa.inner", inner >= 1, || format!("must be at least 1 fast substep, got {inner}"))?;
+        }
         positive("stop.t_max", self.stop.t_max)?;
         check("stop.after", self.stop.after.is_finite() && self.stop.after >= 0.0, || {
             format!("must be non-negative and finite, got {}", self.stop.after)
