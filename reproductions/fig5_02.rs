@@ -48,6 +48,8 @@
 //! 10, largest 1.41). At |v| = 0.01 c the mean e exceeds 1 from Ψ₁ = 3 on (2.3 at 10). Fixed
 //! v_n (Ψ₁ ≤ 2) keeps e ≤ 0.71; the 400 + 2000 system differs by +0.006 on average. Eq. 5.5
 //! with e_α = 0.95 lies 0.45 above the data (the measured e_α is 0.26–0.67). Entries:
+//! Beyond the sweep the mean e is 0.979, 0.974, 0.935 at Ψ₁ = 12.5, 15, 20 (100 lattices each):
+//! a broad maximum of ≈ 0.98 over Ψ₁ ≈ 10–15, below 1. Entries:
 //! `e_rise`, `stiff_runs_completing`, `e_below_one_fixed_vn`, `small_system_similar` reproduced;
 //! `e_max`, `psi1_at_e_peak`, `theory_minus_data`, `peak_shift_slow` known deviations (full).
 //!
@@ -65,7 +67,8 @@
 //! `FULL_PSI1` (12 angles) × 100 lattices and the Ch. 5.4
 //! variants in the stiff reading with [`VARIANT_SAMPLES`] lattices per angle (our choice; the
 //! text gives no count): fixed v_n = 0.1 c at the angles where the slide v_t t_c (t_c ≈ 25 R/c)
-//! stays on the 8R wall (Ψ₁ ≤ 2), the 400 + 2000 system, and |v| = 0.01 c.
+//! stays on the 8R wall (Ψ₁ ≤ 2), the 400 + 2000 system, and |v| = 0.01 c; and `EXT_PSI1`
+//! (Ψ₁ = 12.5, 15, 20 × 100 lattices) beyond the sweep, as a series that no entry reads.
 //!
 //! **Reference data:** `reference-data/fig5_02.json`.
 
@@ -84,6 +87,13 @@ pub const VARIANT_SAMPLES: u64 = 10;
 /// Largest Ψ₁ of the fixed-v_n variant: v_t = 0.1 c Ψ₁ over a ≈ 25 R/c contact slides 5 R at
 /// Ψ₁ = 2, which a disk starting at x = −3 R on the 8R wall (±4 R) still finishes on the wall.
 const VN_MAX_PSI1: f64 = 2.0;
+
+/// Ψ₁ beyond the sweep, full fidelity only (`ext_*`, 100 lattices each): the mean e is still rising
+/// at Ψ₁ = 10. Reported as a series and a note; no entry reads it, so the entries stay on the
+/// planned grid. Session 8: 0.979 ± 0.019, 0.974 ± 0.023, 0.935 ± 0.031 at Ψ₁ = 12.5, 15, 20 (a
+/// 20-lattice probe had put Ψ₁ = 15 at 1.03 ± 0.04: `CH5_PROBE_DT=1e-3 cargo run --release
+/// --example ch5_stiffness_probe -- 24.3 20 facing 15 20`).
+const EXT_PSI1: [f64; 3] = [12.5, 15.0, 20.0];
 
 /// The Ψ₁ of the two ends of `e_rise` (both in the quick and the full sweep).
 const RISE: (f64, f64) = (0.5, 4.5);
@@ -132,6 +142,11 @@ impl Reproduction for Case {
         // The bond-length reading's failure, tested at both fidelities.
         runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
         if cfg.fidelity == Fidelity::Full {
+            for &p in &EXT_PSI1 {
+                for k in 0..super::shared::samples(cfg, 2, 100) {
+                    runs.push(c5::run_in(Reading::Stiff, "ext", (SOFT, p, SPEED), POINTS, k, cfg));
+                }
+            }
             let n = cfg.samples_or(VARIANT_SAMPLES as usize).min(VARIANT_SAMPLES as usize) as u64;
             for &p in &c5::FULL_PSI1 {
                 for k in 0..n {
@@ -159,7 +174,7 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "Ψ₁ = tan γ".into(),
                 y_label: "e".into(),
-                series: vec!["e stiff".into()],
+                series: vec!["e stiff".into(), "e stiff beyond the sweep".into()],
                 ..Default::default()
             },
             ..Default::default()
@@ -254,6 +269,23 @@ impl Reproduction for Case {
                 let why: Vec<String> = why.into_iter().flatten().collect();
                 out.pending.insert("small_system_similar".into(), why.join("; "));
             }
+        }
+        // Beyond the sweep (full fidelity only): a series and a note, no entry.
+        let ext = c5::series(runs, "ext", "e", "e stiff beyond the sweep");
+        if !ext.points.is_empty() {
+            out.notes.push(format!(
+                "Beyond the sweep (stiff reading, no entry reads it): mean e {}.",
+                ext.points
+                    .iter()
+                    .map(|p| format!("{:.3} ± {:.3} at Ψ₁ = {} ({} runs)", p.mean, p.se.unwrap_or(f64::NAN), p.x, p.n))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+            out.series.push(ext);
+        }
+        let t = c5::tally(runs, "ext");
+        if t.0 + t.1 > 0 {
+            out.notes.push(c5::failure_note("beyond the sweep (`ext`)", &t));
         }
         for p in ["vn", "small", "slow"] {
             let t = c5::tally(runs, p);
