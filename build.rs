@@ -56,15 +56,10 @@ fn without_test_modules(text: &str) -> impl Iterator<Item = &str> {
     while i < lines.len() {
         let starts_test_mod = lines[i].trim_end() == "#[cfg(test)]"
             && lines.get(i + 1).is_some_and(|l| l.starts_with("mod ") && l.trim_end().ends_with('{'));
-        if starts_test_mod {
-            match lines[i + 2..].iter().position(|l| *l == "}") {
-                Some(end) => {
-                    i += 2 + end + 1;
-                    continue;
-                }
-                // No closing brace in column 0: not rustfmt's layout, keep everything.
-                None => {}
-            }
+        // Without a closing brace in column 0 (not rustfmt's layout) everything is kept.
+        if let Some(end) = starts_test_mod.then(|| lines[i + 2..].iter().position(|l| *l == "}")).flatten() {
+            i += 2 + end + 1;
+            continue;
         }
         kept.push(lines[i]);
         i += 1;

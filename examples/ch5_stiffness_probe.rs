@@ -35,21 +35,21 @@ fn main() {
     } else {
         vec![0.5, 1.0, 2.0, 3.0, 4.5, 6.0, 8.0]
     };
+    /// An optional number from the environment variable `name`.
+    fn env<T: std::str::FromStr>(name: &str) -> Option<T> {
+        std::env::var(name).ok().map(|s| s.parse().unwrap_or_else(|_| panic!("{name}: `{s}` is not a number")))
+    }
+    let (seed0, wall, dt): (u64, f64, Option<f64>) =
+        (env("CH5_PROBE_SEED0").unwrap_or(1000), env("CH5_PROBE_WALL").unwrap_or(0.01), env("CH5_PROBE_DT"));
     println!("F\trule\tpsi1\tseed\te\tbeta\tmu\tcom_y_min\tt_contact\tmax_energy_error\tcpu_s");
     for &rule in &rules {
         for &p in &psi {
-            let seed0: u64 = std::env::var("CH5_PROBE_SEED0")
-                .map_or(1000, |s| s.parse().unwrap_or_else(|_| panic!("CH5_PROBE_SEED0: `{s}` is not an integer")));
             for seed in seed0..seed0 + seeds {
-                let wall: f64 = std::env::var("CH5_PROBE_WALL")
-                    .map_or(0.01, |w| w.parse().unwrap_or_else(|_| panic!("CH5_PROBE_WALL: `{w}` is not a number")));
                 let mut spec = presets::oblique_ch5(p.atan(), 0.1, 800, 4000, wall, 0.03, seed);
                 spec.integrator = Method::VelocityVerlet;
                 spec.dt = 1e-3;
                 let mut spec = presets::with_folds(presets::stiffened(spec, factor), rule);
-                if let Some(dt) = std::env::var("CH5_PROBE_DT").ok() {
-                    spec.dt = dt.parse().unwrap_or_else(|_| panic!("CH5_PROBE_DT: `{dt}` is not a number"));
-                }
+                spec.dt = dt.unwrap_or(spec.dt);
                 let start = std::time::Instant::now();
                 let out = spec.build().map_err(|e| e.to_string()).and_then(|mut sim| {
                     let rec =

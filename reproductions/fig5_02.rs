@@ -82,7 +82,7 @@ const SLOW: f64 = 0.01;
 const PROBE_PSI1: [f64; 2] = [1.0, 3.0];
 
 /// Lattices per angle of the Ch. 5.4 variants at full fidelity (our choice: the text gives none).
-pub const VARIANT_SAMPLES: u64 = 10;
+pub const VARIANT_SAMPLES: usize = 10;
 
 /// Largest Ψ₁ of the fixed-v_n variant: v_t = 0.1 c Ψ₁ over a ≈ 25 R/c contact slides 5 R at
 /// Ψ₁ = 2, which a disk starting at x = −3 R on the 8R wall (±4 R) still finishes on the wall.
@@ -104,14 +104,11 @@ pub struct Case;
 /// Entries computed from the stiff-reading sweep at |v| = 0.1 c.
 const SWEEP_ENTRIES: [&str; 3] = ["e_max", "psi1_at_e_peak", "theory_minus_data"];
 
-/// The fraction of the runs whose label starts with `prefix_` that complete, and up to two of
-/// their failures as notes.
-fn completing(runs: &[RunResult], prefix: &str, notes: &mut Vec<String>) -> Option<f64> {
-    let mine: Vec<&RunResult> = runs.iter().filter(|r| r.spec.label.starts_with(&format!("{prefix}_"))).collect();
-    for r in mine.iter().filter(|r| r.result.is_err()).take(2) {
-        notes.push(format!("{} failed: {}", r.spec.label, r.result.as_ref().err().cloned().unwrap_or_default()));
-    }
-    (!mine.is_empty()).then(|| mine.iter().filter(|r| r.result.is_ok()).count() as f64 / mine.len() as f64)
+/// The fraction of the runs with `prefix` that complete ([`c5::tally`]; their failures are in
+/// its note), if there are any.
+fn completing(runs: &[RunResult], prefix: &str) -> Option<f64> {
+    let (ok, failed, ..) = c5::tally(runs, prefix);
+    (ok + failed > 0).then(|| ok as f64 / (ok + failed) as f64)
 }
 
 impl Reproduction for Case {
@@ -147,7 +144,7 @@ impl Reproduction for Case {
                     runs.push(c5::run_in(Reading::Stiff, "ext", (SOFT, p, SPEED), POINTS, k, cfg));
                 }
             }
-            let n = cfg.samples_or(VARIANT_SAMPLES as usize).min(VARIANT_SAMPLES as usize) as u64;
+            let n = cfg.samples_or(VARIANT_SAMPLES).min(VARIANT_SAMPLES) as u64;
             for &p in &c5::FULL_PSI1 {
                 for k in 0..n {
                     if p <= VN_MAX_PSI1 {
@@ -163,9 +160,9 @@ impl Reproduction for Case {
         runs
     }
 
-    /// Full tier (the `ch5` pool's soft-wall runs are counted here): measured with
-    /// `--samples 20` (session 8): 532 runs, 892 s of summed run time, 1.68 s a run; the full plan
-    /// has 1492 runs.
+    /// Full tier when not cached (the `ch5` pool's soft-wall runs are counted here): the plan's
+    /// runs at 1.68 s each, measured with `--samples 20` (session 8: 532 runs, 892 s of summed run
+    /// time).
     fn full_cost_estimate_s(&self) -> Option<f64> {
         Some(1.68 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
@@ -185,10 +182,10 @@ impl Reproduction for Case {
         ] {
             out.notes.push(c5::failure_note(what, &c5::tally(runs, prefix)));
         }
-        if let Some(f) = completing(runs, "probe", &mut out.notes) {
+        if let Some(f) = completing(runs, "probe") {
             out.values.insert("soft_runs_completing".into(), f);
         }
-        if let Some(f) = completing(runs, STIFF, &mut out.notes) {
+        if let Some(f) = completing(runs, STIFF) {
             out.values.insert("stiff_runs_completing".into(), f);
         }
         // Failures of the Ch. 5.4 variants are findings too; they are counted in their notes below.

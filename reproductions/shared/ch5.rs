@@ -8,7 +8,7 @@
 //! `eq1_15_folded_surface`). Figs 5.2, 5.4 and 5.7 are reduced from the stiff reading's sweep.
 //!
 //! Samples differ by seed (lattices and roughness): sample k of base seed s has seed s·1000 + k.
-//! Labels name the job exactly (`soft_p6_s0`), so the cases of pool `ch5` share their runs.
+//! Labels name the job exactly (`stiff_p6_s0`), so the cases of pool `ch5` share their runs.
 
 use crate::forces::FoldRule;
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
@@ -121,8 +121,8 @@ pub fn run_in(
     RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
 }
 
-/// Ψ₁ of the quick stiff-reading sweep: the two ends of Fig. 5.2's rise (measured with
-/// `examples/ch5_stiffness_probe`, 4 lattices: mean e = 0.66 at 0.5, 1.01 at 4.5).
+/// Ψ₁ of the quick stiff-reading sweep: two points on Fig. 5.2's rise (full fidelity, 100 lattices:
+/// mean e = 0.654 ± 0.004 at 0.5, 0.913 ± 0.011 at 4.5).
 pub const QUICK_PSI1: [f64; 2] = [0.5, 4.5];
 
 /// Label prefix of the stiff-reading soft-wall sweep of Figs 5.2, 5.4 and 5.7.

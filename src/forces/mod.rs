@@ -114,6 +114,17 @@ impl Model {
     fn accumulate(&mut self, s: &State, f: &mut [f64]) -> Result<(), Fault> {
         f.fill(0.0);
         self.springs.add_forces(&s.q, &s.v, f);
+        let it = self.add_wall_and_contact_forces(s, f)?;
+        for b in &self.body_forces {
+            b.add_forces(f);
+        }
+        self.last = it;
+        Ok(())
+    }
+
+    /// Adds the walls' and the disk–wall contacts' forces (Eq 1.15) to `f` and returns what the
+    /// disk felt from them: the part of [`Model::accumulate`] that r-RESPA treats as fast.
+    fn add_wall_and_contact_forces(&mut self, s: &State, f: &mut [f64]) -> Result<Interaction, Fault> {
         let mut it = Interaction::default();
         for w in &self.walls {
             it.force[1] += w.add_forces(&s.q, f).0;
@@ -124,11 +135,7 @@ impl Model {
             it.force[1] += sum.force_on_disk[1];
             it.active += sum.active;
         }
-        for b in &self.body_forces {
-            b.add_forces(f);
-        }
-        self.last = it;
-        Ok(())
+        Ok(it)
     }
 
     /// Potential energy: springs + walls + contacts + body forces. The contact term is
@@ -182,17 +189,7 @@ impl Model {
     /// interaction as [`Model::accumulate`] does.
     fn accumulate_fast(&mut self, s: &State, f: &mut [f64]) -> Result<(), Fault> {
         f.fill(0.0);
-        let mut it = Interaction::default();
-        for w in &self.walls {
-            it.force[1] += w.add_forces(&s.q, f).0;
-        }
-        for c in &mut self.contacts {
-            let sum = c.add_forces(&s.q, f)?;
-            it.force[0] += sum.force_on_disk[0];
-            it.force[1] += sum.force_on_disk[1];
-            it.active += sum.active;
-        }
-        self.last = it;
+        self.last = self.add_wall_and_contact_forces(s, f)?;
         Ok(())
     }
 

@@ -86,6 +86,12 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
         "session 8, r-RESPA before its input check: SceneSpec::validate now rejects \
      `integrator.respa.inner` = 0; no valid scene runs differently.",
     ),
+    (
+        "1b2cf6be7c59f99a",
+        "session 8's review: forces::Model::accumulate and the r-RESPA fast forces share one \
+     helper for the walls and contacts, with the same additions in the same order. Checked by \
+     `restitution verify-cache`.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

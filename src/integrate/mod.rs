@@ -79,8 +79,9 @@ impl Method {
         }
     }
 
-    /// Force evaluations per step (velocity Verlet reuses the last one; r-RESPA counts its one
-    /// slow evaluation, the `inner` fast ones being a small part of the work on a spring network).
+    /// Force evaluations per step (velocity Verlet reuses the last one). r-RESPA counts only its
+    /// one slow evaluation, which understates its cost: on Ch. 4's scene each of its `inner` fast
+    /// evaluations (walls and contact) is ≈ 35 % of a full one (economy `ch4_respa`).
     pub fn force_evaluations(self) -> u32 {
         match self {
             Method::Rk4 | Method::Pefrl => 4,

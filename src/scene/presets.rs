@@ -164,9 +164,6 @@ pub fn oblique_ch5(
     spec
 }
 
-/// A rough estimate of the contact time (R/c) of Ch. 5's disk on its wall at normal speed `v_n`
-/// (c), used only to centre the contact on the wall and to bound the run ([`oblique_ch5`]).
-///
 /// `spec` with every body's nearest-neighbour spring constants k_a, k_b multiplied by `factor`
 /// and the step divided by √factor (so ω Δt is unchanged): the stiffness readings of Ch. 4–5
 /// (REPORT.md, `random_lattice_ka_units`; factor 24.3 takes the measured E ≈ 390 m c²/R² to the
@@ -190,6 +187,9 @@ pub fn with_folds(mut spec: SceneSpec, folds: FoldRule) -> SceneSpec {
     spec
 }
 
+/// A rough estimate of the contact time (R/c) of Ch. 5's disk on its wall at normal speed `v_n`
+/// (c), used only to centre the contact on the wall and to bound the run ([`oblique_ch5`]).
+///
 /// Measured with `examples/ch5_scene.rs` and `restitution scene` (800 + 4000 points, seed 1):
 /// hard wall (k_a^(w) = 10 k_a^(d)), |v| = 0.1 c: t_contact = 12.5, 10.0, 13.5 R/c at γ = 0°, 60°,
 /// 80°; soft wall (k_a^(w) = k_a^(d)/100), γ = 0°, v_n = 0.1 c: 81 R/c at δ = 0 and 124 R/c at
