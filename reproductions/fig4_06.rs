@@ -50,8 +50,18 @@
 //! full: every
 //! series (n400 included) at the 14 angles of `shared::ch4::tans` × 100 samples (≈ 10 min of CPU per 1600-point
 //! series with velocity Verlet, `shared::ch4`'s economy; less for 400 points).
-//! Not run (`Outcome::pending`): 6400 points, which stop with an energy error above 1 % at
-//! Δt = 10⁻³ and 5·10⁻⁴ R/c and complete at 2.5·10⁻⁴ R/c (≈ 20 s an impact; see `PENDING_6400`).
+//! n6400 (6400 + 6400 points) at full only, and only at the six angles of the size comparison
+//! (cot γ ≥ 2.5) × 100 samples, at Δt = 2.5·10⁻⁴ R/c ([`LARGE_DT`]): at 10⁻³ and 5·10⁻⁴ R/c
+//! the runs stop with an energy error above 1 % (see [`LARGE_DT`]); ≈ 9.4 s of CPU an impact
+//! (`wp_resolution`, γ = 30°); session 9 measured 5.4 s an impact at cot γ ≥ 2.5, 3037 s for the
+//! series (≈ 27 min on two cores).
+//!
+//! **Size (full, session 9).** The spread (sd over cot γ = 2.5 … 10 of the mean β) is 0.083,
+//! 0.058, 0.073 at 400, 1600, 6400 points: changes −0.025 ± 0.055 and +0.016 ± 0.039 (bootstrap
+//! se over lattices), so no flattening is resolved (`beta_flattens_6400` is a known deviation,
+//! `beta_flattens_with_n` is inside its band by less than its error). At 6400 points the level
+//! moves: mean β +0.20 … +0.42 (1600: −0.15 … −0.03) and e 0.54 (1600: 0.70); 37 of 600 impacts
+//! stop with a disk point through a wall spring.
 //!
 //! **Reference data:** `reference-data/fig4_06.json`.
 
@@ -77,15 +87,24 @@ const PENDING_SIZE_QUICK: &str = "not resolvable at quick fidelity: the 6-sample
 CPU per impact) gave spreads 0.07 (400) against 0.58 (1600), set by those errors. Run at full fidelity \
 (100 samples: 1400 impacts of 400 points, ≈ 7 min of CPU).";
 
-/// Why the 6400-point system is not run.
-const PENDING_6400: &str = "6400 + 6400 points need Δt ≤ 2.5·10⁻⁴ R/c: at Δt = 10⁻³ R/c the energy error \
-reaches 1.1 % at t = 4 R/c, at 5·10⁻⁴ R/c 1.0 % at t = 7 R/c (tan γ = 0.2, seed 1), and the run stops. The contact \
-force is cut off at l_th = the disk's mean bond length (Eq 1.16), which halves at 6400 points, so the force jumps \
-by a0V0 e^(−a0 l_th) ≈ 45000 e^(−300 l_th) m c²/R per point at the cut-off (≈ 60 at 6400 points against ≈ 0.1 at \
-1600); a step across a jump errs in energy by ≈ jump × v Δt, first order in Δt. Session 5 measured that the run \
-completes at Δt = 2.5·10⁻⁴ R/c (`restitution preset oblique --gamma-deg 30 --n-disk 6400 --n-wall 6400`, dt \
-edited: e = 0.561, β = 0.084, energy error 0.42 %, 19.7 s of CPU), so the series is affordable only at full \
-fidelity: 14 angles × 100 samples ≈ 7.7 h of CPU, not run.";
+/// Why the 6400-point comparison is not made at quick fidelity.
+const PENDING_6400_QUICK: &str = "6400 + 6400 points are run at full fidelity only (6 angles × 100 samples at \
+Δt = 2.5·10⁻⁴ R/c, ≈ 5.4 s of CPU an impact, ≈ 50 min): a quick tier's few samples would not resolve the spread \
+(`PENDING_SIZE_QUICK`'s reason).";
+
+/// Points of the large system (Ch. 4.4's size paragraph; issue 7 asks for 400, 1600, 6400).
+const LARGE_POINTS: usize = 6400;
+/// Time step of the large system, R/c. At 6400 + 6400 points Δt = 10⁻³ R/c stops with an
+/// energy error of 1.1 % at t = 4 R/c and 5·10⁻⁴ R/c with 1.0 % at t = 7 R/c (tan γ = 0.2,
+/// seed 1, session 5). The contact force is cut off at l_th = the disk's mean bond length
+/// (Eq 1.16), which halves at 6400 points, so the force jumps by a0V0 e^(−a0 l_th) ≈
+/// 45000 e^(−300 l_th) m c²/R per point at the cut-off (≈ 60 at 6400 points against ≈ 0.1 at
+/// 1600); a step across a jump errs in energy by ≈ jump × v Δt, first order in Δt. At
+/// 2.5·10⁻⁴ R/c the run completes (γ = 30°: energy error 0.42 %), as in `wp_resolution`.
+const LARGE_DT: f64 = 2.5e-4;
+/// Measured CPU seconds of one 6400 + 6400-point impact at [`LARGE_DT`] (session 9's n6400
+/// series: 3037 s for 563 completed impacts, velocity Verlet), for the full-cost estimate.
+const LARGE_IMPACT_CPU_S: f64 = 5.4;
 
 /// The dissertation's Walton parameters (Ch. 4.3): e, μ0, β0, and k = 3 (Ch. 4.4, Eq 4.7).
 const DISSERTATION: (f64, f64, f64, f64) = (0.8, 0.18, 0.56, 3.0);
@@ -119,12 +138,20 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
         Fidelity::Full => {
             let t = ch4::tans(Fidelity::Full);
             let n = ch4::samples(cfg);
-            ["smooth", "tri0", "tri30", "d0215", "n400", "sq01", "sq03"]
+            let mut out: Vec<Variant> = ["smooth", "tri0", "tri30", "d0215", "n400", "sq01", "sq03"]
                 .into_iter()
                 .map(|p| v(p, t.clone(), n))
-                .collect()
+                .collect();
+            out.push(v("n6400", large_cot_tans(&t), n));
+            out
         }
     }
+}
+
+/// The angles of the size comparison: those of `tans` with cot γ ≥ 2.5 ([`ch4::E_RANGE`]'s
+/// lower end; the same test as the spread's in `reduce`).
+fn large_cot_tans(tans: &[f64]) -> Vec<f64> {
+    tans.iter().copied().filter(|t| 1.0 / t >= ch4::E_RANGE.0).collect()
 }
 
 fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::SceneSpec {
@@ -144,6 +171,11 @@ fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::Scene
         }
         "d0215" => ch4::scene(tan, ch4::POINTS, DELTA_SMALL, seed),
         "n400" => ch4::scene(tan, SMALL_POINTS, ch4::DELTA, seed),
+        "n6400" => {
+            let mut s = ch4::scene(tan, LARGE_POINTS, ch4::DELTA, seed);
+            s.dt = LARGE_DT;
+            s
+        }
         "sq01" | "sq03" => {
             let nu = if prefix == "sq01" { 0.1 } else { 0.3 };
             let mut s = ch4::scene(tan, ch4::POINTS, ch4::DELTA, seed);
@@ -222,10 +254,15 @@ impl Reproduction for Case {
 
     /// Full tier not cached: its own series beyond the pool (seven variants, 9800 impacts) at
     /// the measured CPU time of a 1600-point impact, `shared::ch4::IMPACT_CPU_S` (an
-    /// overestimate for the 400-point variant).
+    /// overestimate for the 400-point variant), and the 6400-point series at
+    /// [`LARGE_IMPACT_CPU_S`].
     fn full_cost_estimate_s(&self) -> Option<f64> {
         let cfg = RunConfig::new(Fidelity::Full);
-        Some(ch4::IMPACT_CPU_S * (self.runs(&cfg).len() - ch4::main_plan(&cfg).len()) as f64)
+        let large =
+            variants(&cfg).iter().filter(|v| v.prefix == "n6400").map(|v| v.tans.len() as u64 * v.samples).sum::<u64>()
+                as usize;
+        let rest = self.runs(&cfg).len() - ch4::main_plan(&cfg).len() - large;
+        Some(ch4::IMPACT_CPU_S * rest as f64 + LARGE_IMPACT_CPU_S * large as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
@@ -240,6 +277,7 @@ impl Reproduction for Case {
                     "beta triangular th30".into(),
                     "beta d=0.0215".into(),
                     "beta N=400".into(),
+                    "beta N=6400".into(),
                     "beta square nu=0.1".into(),
                     "beta square nu=0.3".into(),
                 ],
@@ -312,26 +350,38 @@ impl Reproduction for Case {
         if z.is_finite() {
             out.series.push(single("triangular orientation z", "max |β(0°) − β(30°)|/se", 0.0, z));
         }
-        // Size: spread of the per-angle mean β at cot γ ≥ 2.5 over angles both sizes share.
+        // Size: spread (sd) of the per-angle mean β at cot γ ≥ 2.5, each pair of sizes over the
+        // angles both series have.
         let small = beta("n400", "beta N=400");
-        let shared: Vec<f64> = small.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect();
-        let spread = |s: &Series| -> Option<f64> {
-            let m: Vec<f64> = s.points.iter().filter(|p| shared.contains(&p.x)).map(|p| p.mean).collect();
+        let large = beta("n6400", "beta N=6400");
+        let large_cot =
+            |s: &Series| -> Vec<f64> { s.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect() };
+        let spread = |s: &Series, angles: &[f64]| -> Option<f64> {
+            let m: Vec<f64> = s.points.iter().filter(|p| angles.contains(&p.x)).map(|p| p.mean).collect();
             Point::reduce(0.0, &m).and_then(|p| p.sd)
         };
         let mut flat = vec![];
-        for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main)] {
-            if let Some(sd) = spread(s) {
+        for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main), (LARGE_POINTS, &large)] {
+            if let Some(sd) = spread(s, &large_cot(s)) {
                 flat.extend(Point::reduce(n as f64, &[sd]));
                 out.values.insert(format!("beta_spread_large_cot_n{n}"), sd);
             }
         }
-        if let [a, b] = flat.as_slice() {
-            out.values.insert("beta_spread_change_400_to_1600".into(), b.mean - a.mean);
-        } else {
-            out.pending.insert("beta_spread_change_400_to_1600".into(), PENDING_SIZE_QUICK.into());
+        for (lo, hi, pending) in [
+            ((SMALL_POINTS, &small), (ch4::POINTS, &main), PENDING_SIZE_QUICK),
+            ((ch4::POINTS, &main), (LARGE_POINTS, &large), PENDING_6400_QUICK),
+        ] {
+            let key = format!("beta_spread_change_{}_to_{}", lo.0, hi.0);
+            let angles: Vec<f64> = large_cot(lo.1).into_iter().filter(|x| large_cot(hi.1).contains(x)).collect();
+            match (spread(lo.1, &angles), spread(hi.1, &angles)) {
+                (Some(a), Some(b)) => {
+                    out.values.insert(key, b - a);
+                }
+                _ => {
+                    out.pending.insert(key, pending.into());
+                }
+            };
         }
-        out.pending.insert("beta_spread_change_1600_to_6400".into(), PENDING_6400.into());
         out.series.push(Series {
             name: "beta flatness vs N".into(),
             quantity: "sd over cot γ ≥ 2.5 of the mean β".into(),
@@ -344,6 +394,7 @@ impl Reproduction for Case {
             ("tri30", &tri30),
             ("d0215", &d0215),
             ("n400", &small),
+            ("n6400", &large),
             (MAIN, &main),
         ] {
             let (wall, n) = ch4::cost(runs, p);
@@ -382,7 +433,7 @@ impl Reproduction for Case {
         }
         let sq01 = beta("sq01", "beta square nu=0.1");
         let sq03 = beta("sq03", "beta square nu=0.3");
-        out.series.extend([main, smooth, tri0, tri30, d0215, small, sq01, sq03]);
+        out.series.extend([main, smooth, tri0, tri30, d0215, small, large, sq01, sq03]);
         Ok(out)
     }
 }
