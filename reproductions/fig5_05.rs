@@ -16,12 +16,15 @@
 //! the highest wall point, the contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`);
 //! μ is kept as a series (the caption's quantity).
 //!
-//! **Full fidelity (session 8, `restitution run fig5_05 --full`, 1200 runs, 2770 s of summed run
-//! time).** 2 runs stop with an energy error above 1 %. The mean e is 0.92 at Ψ₁ = 0.25 and 0.5,
-//! 0.95 at 1, reaches 1 at Ψ₁ = 1.56 and rises steadily to 2.11 ± 0.14 at Ψ₁ = 10; the
-//! lattice-to-lattice sd grows from 0.1 to 1.4. So e exceeds 1, but early and gradually:
-//! `psi1_cross_one` and `e_spread_below_4` are known deviations, and `e_max` stays pending (its
-//! mean at Ψ₁ = 10 has se 0.14). In the bond-length reading (session 6: k_a read as
+//! **Full fidelity (sessions 8–9, `restitution run fig5_05 --full`, 1800 runs, 4570 s of summed
+//! run time).** 2 runs stop with an energy error above 1 %. The mean e is 0.92 at Ψ₁ = 0.25 and
+//! 0.5, 0.95 at 1, reaches 1 at Ψ₁ = 1.56 and rises steadily to 1.95 ± 0.06 at Ψ₁ = 10 (400
+//! lattices; session 8's 100 gave 2.11 ± 0.14); the lattice-to-lattice sd grows from 0.1 to 1.3.
+//! So e exceeds 1 (`e_max` = 1.95, reproduced: the claim is e > 1), but early and gradually:
+//! `psi1_cross_one` and `e_spread_below_4` are known deviations. (`e_max`'s upper band edge, 2,
+//! was reasoned at Ψ₁ ≈ 1.7; at Ψ₁ = 10 energy allows e up to √(1 + Ψ₁²) ≈ 10. The band is left
+//! as written before the run.)
+//! In the bond-length reading (session 6: k_a read as
 //! k_a m c²/ℓ², Δt = 10⁻³ R/c, 63 of 1200 runs failing by penetration) the mean e rose from
 //! 0.62 to 1.08, reaching 1 at Ψ₁ = 7.2; that reading is not run any more.
 //!
@@ -48,8 +51,9 @@
 //!
 //! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 4 samples and 4.5, 6, 8 × 2 samples (≈ 2 s an impact,
 //! ≈ 35 s of CPU; no entry resolves, the test checks that the impacts complete);
-//! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples = 1200 impacts,
-//! 2770 s of summed run time (session 8, two processes on the 2 cores).
+//! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples, and 200, 300,
+//! 400 at Ψ₁ = 6, 8, 10 ([`full_samples`], from the measured spread) = 1800 impacts; the first
+//! 1200 took 2770 s of summed run time (session 8, two processes on the 2 cores).
 //!
 //! **Reference data:** `reference-data/fig5_05.json`.
 
@@ -87,6 +91,20 @@ fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
     }
 }
 
+/// Lattice samples at Ψ₁ = `psi1` at full fidelity: the dissertation's 100 (Ch. 5.1), raised
+/// where session 8's 100-sample run gave a standard error of the mean e above [`SE_MAX`] (issue
+/// 9: "sample count chosen from the convergence data to meet the band"): the lattice-to-lattice
+/// sd was 0.88, 1.13, 1.38 at Ψ₁ = 6, 8, 10, so (sd/SE_MAX)² = 157, 258, 388 samples, rounded
+/// up to the hundred. Below Ψ₁ = 6 the se was ≤ 0.063 with 100.
+fn full_samples(psi1: f64) -> usize {
+    match psi1 {
+        p if p >= 10.0 => 400,
+        p if p >= 8.0 => 300,
+        p if p >= 6.0 => 200,
+        _ => 100,
+    }
+}
+
 /// (Ψ₁, samples) of the sweep. Quick: 4 samples below Ψ₁ = 4, 2 above: in the stiff reading no
 /// entry resolves at quick fidelity (≈ 33 samples at Ψ₁ = 3 would, module doc), so the quick
 /// tier checks that the impacts complete and reports the unresolved values.
@@ -96,7 +114,7 @@ fn psi1(cfg: &RunConfig) -> Vec<(f64, u64)> {
             let (low, high) = (cfg.samples_or(4) as u64, cfg.samples_or(2) as u64);
             vec![(1.0, low), (2.0, low), (3.0, low), (4.5, high), (6.0, high), (8.0, high)]
         }
-        Fidelity::Full => c5::FULL_PSI1.iter().map(|&p| (p, cfg.samples_or(100) as u64)).collect(),
+        Fidelity::Full => c5::FULL_PSI1.iter().map(|&p| (p, cfg.samples_or(full_samples(p)) as u64)).collect(),
     }
 }
 
@@ -121,10 +139,9 @@ impl Reproduction for Case {
             .collect()
     }
 
-    /// Full tier when not cached: the session-8 full run's 2770 s / 1200 ≈ 2.3 s an impact
-    /// (module doc).
+    /// Full tier when not cached: the full run's 4570 s / 1800 ≈ 2.5 s an impact (module doc).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(2.3 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+        Some(2.5 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = Outcome {
