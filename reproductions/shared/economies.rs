@@ -180,6 +180,66 @@ pub const ECONOMIES: &[Economy] = &[
         evidence: "fig2_02's runs `A_R20_v0.01_th1_fr` and `…_bnd` (results/fig2_02/quick)",
         status: Measured,
     },
+    Economy {
+        id: "wall_cut",
+        cases: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+        instead: "the elastic wall cut to the region that waves reach during the contact (sound speed × contact \
+                  time), fixed beyond",
+        of: "the dissertation's whole 8R × 2R wall (Ch. 4.1, Ch. 5.1)",
+        saves: "nothing: in every oblique scene the reachable region is larger than the wall. Reach = c_w t_c with \
+                the measured contact times (observable `t_contact`, medians over 100 lattices) and the wall's sound \
+                speed c_w ≈ (ℓ_w/ℓ_d) √(k_a^(w)/k_a^(d)) c_d (a 2D spring network's E ∝ k and ρ ∝ m/ℓ², so its \
+                sound speed ∝ ℓ √(k/m); c_d ≈ c for the bond-length reading's disk, fig4_03's E/k = 1.11, and \
+                √24.3 c in Ch. 5's stiff reading): Ch. 4, 1600 wall points on 16 R² against 1600 disk points on \
+                π R² give ℓ_w/ℓ_d ≈ 2.3, so c_w ≈ 7 c, and t_c ≈ 11.4 R/c (cot γ = 10 and 2.5): reach ≈ 80 R; \
+                Ch. 5 (equal density) soft wall, c_w ≈ 0.49 c, t_c ≈ 20–26 R/c (Ψ₁ = 0.25 … \
+                10), reach ≈ 10–13 R; Ch. 5 hard wall, c_w ≈ 16 c, t_c ≈ 2.6–3.7 R/c, reach ≈ 40–60 R; against the \
+                wall's half-width 4 R and depth 2 R. fig3_02's walls are the subject of their figure (their \
+                thickness is the parameter)",
+        change: "not run: a cut inside the reachable region would remove waves that return to the contact before \
+                 it ends",
+        evidence: "`t_contact` of the committed full runs (results/pool/ch4/full, results/pool/ch5/full \
+                   `stiff_*`, results/fig5_05/full; session 9); the springs of `scene::presets::oblique_ch4` and \
+                   `oblique_ch5`",
+        status: Measured,
+    },
+    Economy {
+        id: "start_at_the_edge",
+        cases: &["fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+        instead: "the disk started l_th + 0.005 R above the wall's highest surface point, at the edge of Eq 1.16's \
+                  range (`presets::oblique_ch5`), and every impact stopped at separation (`StopRule::at_separation`)",
+        of: "a start at a fixed height (Ch. 4's disk starts 0.27 R above the wall, `presets::oblique_ch4`) and a \
+             fixed end time",
+        saves: "Ch. 5: at Ψ₁ = 10, v_n = 0.01 c the free flight is 0.5 R/c instead of the ≈ 27 R/c a fixed 0.27 R \
+                margin would take, against contacts of 20–26 R/c (computed from the preset's geometry, not timed). \
+                Ch. 4 keeps its fixed start: 12–15 % of each run's steps come before the contact force starts \
+                (`t_start` / (steps Δt) over the committed full runs: 0.126, 0.123, 0.121, 0.152 at tan γ = 0.1, \
+                0.4, 1, 6), so the edge start would save ≤ 15 % but change every Ch. 4 job and so rerun the 12 600 \
+                cached full impacts (≈ 1.5 h of CPU). After the contact force ends, 1–7 % (Ch. 4) and 4–15 % \
+                (Ch. 5) of the steps remain before the separation test stops the run",
+        change: "none in exact arithmetic: beyond l_th Eq 1.16's force is zero, so the free flight is exact under \
+                 every integrator; after separation the disk flies freely. Not measured numerically (the Ch. 5 \
+                 runs were only ever made this way)",
+        evidence: "the doc of `scene::presets::oblique_ch5`; observables `t_start`, `t_end`, `steps` of \
+                   results/pool/ch4/full and results/pool/ch5/full (session 9)",
+        status: Adopted,
+    },
+    Economy {
+        id: "ch4_rigid_wall",
+        cases: &["fig4_05", "fig4_06", "fig4_07"],
+        instead: "a rigid, flat potential wall V0 e^{−a0 (y − y_wall)} (Eq 2.1, the same a0 = 300/R and V0) acting on \
+                  the disk's boundary points",
+        of: "Ch. 4.1's elastic random wall (1600 points, k_a = 10, rough surface δ = 0.03 R, the Eq 1.15–1.16 \
+             contact)",
+        saves: "≈ 2× CPU: 6 impacts took 1.1 s against 2.2 s (the wall is half the points)",
+        change: "paired by lattice, 6 samples at cot γ = 5, 2, 0.5: Δe = −0.172 ± 0.027, −0.156 ± 0.041, −0.114 ± \
+                 0.011 (fig4_05's band ±0.05); Δβ = −0.85 ± 0.28, −0.92 ± 0.18, −0.30 ± 0.06 (fig4_06's ±0.1): on the \
+                 flat frictionless wall β ≈ −1 (−1.11 … −1.01) and e = 0.517 ± 0.023 at every angle, since nothing \
+                 couples the tangential motion to the normal one. The wall's rough surface carries the friction of \
+                 Figs 4.6–4.7 and its compliance a third of the normal loss",
+        evidence: "`cargo run --release --example ch4_rigid_wall -- 6 0.2,0.5,2` (session 9)",
+        status: Rejected,
+    },
 ];
 
 #[cfg(test)]
