@@ -236,7 +236,7 @@ pub const ECONOMIES: &[Economy] = &[
                  0.011 (fig4_05's band ±0.05); Δβ = −0.85 ± 0.28, −0.92 ± 0.18, −0.30 ± 0.06 (fig4_06's ±0.1): on the \
                  flat frictionless wall β ≈ −1 (−1.11 … −1.01) and e = 0.517 ± 0.023 at every angle, since nothing \
                  couples the tangential motion to the normal one. The wall's rough surface carries the friction of \
-                 Figs 4.6–4.7 and its compliance a third of the normal loss",
+                 Figs 4.6–4.7, and the rigid wall gives the lower e (a stiffer contact; cause not separated)",
         evidence: "`cargo run --release --example ch4_rigid_wall -- 6 0.2,0.5,2` (session 9)",
         status: Rejected,
     },
