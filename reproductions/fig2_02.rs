@@ -18,7 +18,7 @@
 //!   10⁻¹² of the kinetic energy (`modal::impact`).
 //! * Checks: the Δt/method check of Ch. 2.1.3 (Forest–Ruth Δt = 5·10⁻³ against RK4
 //!   Δt = 1.6·10⁻³ √(m/κ) on one run); the boundary-only wall (`WallPoints::Boundary`,
-//!   Ch. 2.1.3 (i)); the changed nearest neighbours at the largest speed (`Job::impact_with_positions`).
+//!   Ch. 2.1.3 (i)); the changed nearest neighbours at the largest speed, in every orientation (`Job::impact_with_positions`).
 //! * Diagnostics of the A–B differences: model A at R = 10 d0 (and 40 d0 at full fidelity)
 //!   with a0 R = 500 kept, at v = 0.01 c and 0.1 c (series `size: …`), and at a0 R = 500, 1000,
 //!   2000 (a0 d0 = 25 … 100, the dissertation's two values) at 0.1 c (series `a0: …`).
@@ -42,7 +42,8 @@
 //! 0.001 … 0.2 c, the Δt check at R = 20 d0, the size diagnostic at R = 10, 20, 40 d0 × 2
 //! orientations.
 //!
-//! **Findings** (quick; the full grid with 2 orientations and RK4 agrees where both ran).
+//! **Findings** (quick, and the full grid with 2 orientations and RK4 where both ran; the
+//! 12-orientation full tier below).
 //! * Model B: e falls from 1.00000 (0.001 c) to 0.889 (0.2 c, N = 1189); 437 and 1189 modes
 //!   differ by ≤ 0.0018; the 1/√N line (N ≥ 200) puts N = 1189 0.0022 below N → ∞ at 0.1 c,
 //!   the 1/(a0 R) line puts a0 R = 500 0.005 above a0 → ∞. On the full grid e_1189 rises by
@@ -75,10 +76,16 @@
 //! Δt = 5·10⁻³ d0/c; the same scenes `presets::model_a` builds for this case.
 //!
 //! **Cost.** quick: 34 runs, ≈ 40 s of CPU (measured `user` time; wall ≈ 70 s with other jobs
-//! on the machine). The full grid with 2 orientations (`run fig2_02 --full --samples 2`) took
-//! 23 min on 2 shared cores (2364 s of run time, of which 1429 s the 16 RK4 main runs); the
-//! dissertation's 12 orientations multiply the main runs by 6: ≈ 2.5 h of CPU on this shared
-//! machine (≈ 1 h on an idle one), not run.
+//! on the machine). full: 139 runs, 2083 s of summed run time, 23 min elapsed on two cores
+//! (`restitution run fig2_02 --full --threads 2`, session 9; the 96 RK4 main runs take 6–90 s
+//! each). Session 4's estimate from a 2-orientation grid on a loaded machine was 9500 s.
+//!
+//! **Full findings (session 9, 12 RK4 orientations).** Model A's mean e is 0.9933, 0.9955,
+//! 0.9931, 0.9896, 0.9876, 0.9705, 0.9481 at 0.002 … 0.15 c (monotone but for the lowest step,
+//! +0.0022 at 1.2 se) and 0.723 (sd 0.199) at 0.2 c: there 8 of the 12 orientations deform
+//! plastically (144–818 neighbour pairs changed, e = 0.42–0.85; n = 1, 2, 9, 10 stay elastic at
+//! e ≈ 0.92), so `no_plastic_deformation_up_to_0_2c` is a known deviation at full (until session 9
+//! only orientation 1 was compared). The low-speed gap stays below 0.01 at every speed.
 //!
 //! **Reference data:** `reference-data/fig2_02.json`.
 
@@ -216,11 +223,12 @@ impl Plan {
         runs
     }
 
-    /// The run whose final positions are compared with the initial ones: the largest
-    /// speed ≤ 0.2 c, orientation 1, main method.
-    fn plastic_run(&self) -> ARun {
+    /// The runs whose final positions are compared with the initial ones: the largest
+    /// speed ≤ 0.2 c, every orientation, main method. (Until session 9 only orientation 1
+    /// was compared; the full tier's 12 orientations showed e from 0.42 to 0.93 at 0.2 c.)
+    fn plastic_runs(&self) -> Vec<ARun> {
         let v = self.speeds_a.iter().copied().filter(|&v| v <= 0.2).fold(0.0, f64::max);
-        ARun { r: R_A, v, n: 1, rk4: self.rk4, boundary: false, a0: A0 }
+        (1..=self.orientations).map(|n| ARun { r: R_A, v, n, rk4: self.rk4, boundary: false, a0: A0 }).collect()
     }
 
     /// Model-B runs: (label, model, v).
@@ -335,8 +343,8 @@ impl Reproduction for Case {
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let p = plan(cfg);
-        let plastic = p.plastic_run();
-        let mut runs: Vec<RunSpec> = p.a_runs().iter().map(|a| a_spec(a, *a == plastic, cfg.seed)).collect();
+        let plastic = p.plastic_runs();
+        let mut runs: Vec<RunSpec> = p.a_runs().iter().map(|a| a_spec(a, plastic.contains(a), cfg.seed)).collect();
         for (label, model, v) in p.b_runs() {
             let coords = BTreeMap::from([
                 ("model".into(), 1.0),
@@ -350,9 +358,10 @@ impl Reproduction for Case {
         runs
     }
 
-    /// Full tier not cached: module doc, **Cost**: the 2-orientation full grid took 2364 s of run time, 1429 s of it the main runs; 12 orientations multiply those by 6.
+    /// Full tier not cached: module doc, **Cost**: the 12-orientation full grid took 2083 s of
+    /// run time (session 9, an idle machine).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(9500.0)
+        Some(2100.0)
     }
     fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let p = plan(cfg);
@@ -448,16 +457,32 @@ impl Reproduction for Case {
             out.values.insert("e_A_lowest_v".into(), q.mean);
         }
 
-        // Claim 4: changed neighbours at the largest speed ≤ 0.2 c.
-        let pr = p.plastic_run();
-        if let Some(r) = runs.iter().find(|r| r.spec.label == pr.label()) {
-            if let (Some(b), Some(f)) = (r.get("neighbours_broken"), r.get("neighbours_formed")) {
-                out.values.insert("neighbours_changed_at_v_max".into(), b + f);
-                out.notes.push(format!(
-                    "v = {}c, θ = π/72: {b} nearest-neighbour bonds broken, {f} formed (cut 1.3 d0).",
-                    pr.v
-                ));
+        // Claim 4: changed neighbours at the largest speed ≤ 0.2 c, the most over orientations.
+        let mut changed: Vec<(u32, f64, f64)> = vec![];
+        let mut v_max = f64::NAN;
+        for pr in p.plastic_runs() {
+            v_max = pr.v;
+            if let Some(r) = runs.iter().find(|r| r.spec.label == pr.label()) {
+                if let (Some(b), Some(f)) = (r.get("neighbours_broken"), r.get("neighbours_formed")) {
+                    changed.push((pr.n, b, f));
+                }
             }
+        }
+        if let Some(worst) = changed.iter().map(|(_, b, f)| b + f).reduce(f64::max) {
+            out.values.insert("neighbours_changed_at_v_max".into(), worst);
+            let plastic: Vec<String> = changed
+                .iter()
+                .filter(|(_, b, f)| b + f > 0.0)
+                .map(|(n, b, f)| format!("n = {n}: {b} broken, {f} formed"))
+                .collect();
+            out.notes.push(format!(
+                "v = {v_max}c, θ = π n/72 for n = 1 … {}: nearest-neighbour bonds changed (cut 1.3 d0) in {} of {} orientations{}{}.",
+                changed.len(),
+                plastic.len(),
+                changed.len(),
+                if plastic.is_empty() { "" } else { ": " },
+                plastic.join("; ")
+            ));
         }
 
         // Claim 5: boundary-only wall.

@@ -240,6 +240,20 @@ pub const ECONOMIES: &[Economy] = &[
         evidence: "`cargo run --release --example ch4_rigid_wall -- 6 0.2,0.5,2` (session 9)",
         status: Rejected,
     },
+    Economy {
+        id: "fig5_05_samples_from_spread",
+        cases: &["fig5_05"],
+        instead: "lattice samples per angle chosen from the measured spread: 100, and 200, 300, 400 at Ψ₁ = 6, 8, \
+                  10 (`fig5_05::full_samples`, (sd/SE_MAX)² rounded up to the hundred)",
+        of: "one sample count at every angle large enough for the widest angle (400 × 12 angles)",
+        saves: "1800 impacts instead of 4800 (≈ 2.6×; 4570 s of summed run time instead of ≈ 12 000 s at 2.5 s an \
+                impact)",
+        change: "every mean e the entries read has se ≤ 0.07 (SE_MAX) except Ψ₁ = 5's 0.072, which no entry reads \
+                 alone; with 100 samples everywhere `e_max` was pending (se 0.138 at Ψ₁ = 10)",
+        evidence: "`restitution run fig5_05 --full` (session 9); the sd of session 8's 100-sample run, quoted in \
+                   `full_samples`' doc",
+        status: Adopted,
+    },
 ];
 
 #[cfg(test)]
