@@ -61,7 +61,11 @@
 //! se over lattices), so no flattening is resolved (`beta_flattens_6400` is a known deviation,
 //! `beta_flattens_with_n` is inside its band by less than its error). At 6400 points the level
 //! moves: mean β +0.20 … +0.42 (1600: −0.15 … −0.03) and e 0.54 (1600: 0.70); 37 of 600 impacts
-//! stop with a disk point through a wall spring.
+//! stop with a disk point through a wall spring. Those are Eq 1.15's folded-surface fault
+//! (`FoldRule`): six of them (lattices 4, 11, 32, 51, 64, 89), rebuilt with `restitution preset
+//! oblique --n-disk 6400 --n-wall 6400 --seed 10xx` with x0, Δt, integrator edited, fail at the
+//! same step under the printed rule and all complete under `FoldRule::Facing` (e = 0.43–0.61).
+//! The series keeps the printed rule, as the 1600-point series does.
 //!
 //! **Reference data:** `reference-data/fig4_06.json`.
 

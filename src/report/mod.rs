@@ -98,6 +98,7 @@ fn budget_section(w: &mut String, b: &Budget) {
     );
     let _ = writeln!(w, "| case | quick (s) | full (s) |\n|---|---|---|");
     let (mut quick, mut measured, mut estimated, mut unknown) = (0.0, 0.0, 0.0, Vec::new());
+    let mut full_by_case: Vec<(&str, f64)> = Vec::new();
     for (q, f) in b.quick.iter().zip(&b.full) {
         quick += q.seconds;
         let qs = if q.missing > 0 {
@@ -105,6 +106,11 @@ fn budget_section(w: &mut String, b: &Budget) {
         } else {
             format!("{:.0}", q.seconds)
         };
+        match *f {
+            FullCost::Measured(s) | FullCost::Estimated(s) => full_by_case.push((q.id.as_str(), s)),
+            FullCost::AsQuick => full_by_case.push((q.id.as_str(), q.seconds)),
+            FullCost::Unknown => {}
+        }
         let fs = match *f {
             FullCost::Measured(s) => {
                 measured += s;
@@ -125,15 +131,36 @@ fn budget_section(w: &mut String, b: &Budget) {
         };
         let _ = writeln!(w, "| {} | {qs} | {fs} |", q.id);
     }
+    let estimate = if estimated > 0.0 { format!(" plus ≈ {estimated:.0} s estimated") } else { String::new() };
     let _ = writeln!(
         w,
-        "\n**Quick tier:** {quick:.0} s of runs, ≈ {:.1} min on 2 cores. **Full tier:** {measured:.0} s measured \
-         plus ≈ {estimated:.0} s estimated = ≈ {:.1} h of runs, ≈ {:.1} h on 2 cores{}.\n",
+        "\n**Quick tier:** {quick:.0} s of runs, ≈ {:.1} min on 2 cores. **Full tier:** {measured:.0} s measured\
+         {estimate} = ≈ {:.1} h of runs, ≈ {:.1} h on 2 cores{}.\n",
         quick / 120.0,
         (measured + estimated) / 3600.0,
         (measured + estimated) / 7200.0,
         if unknown.is_empty() { String::new() } else { format!(", without {}", unknown.join(", ")) }
     );
+    let _ = writeln!(w, "{}", full_goal_verdict(measured + estimated, &full_by_case));
+}
+
+/// Issue 9's full-tier goal (30 min on 2 cores) against the summed full run time `total_s`:
+/// met, or how far off and which cases cost most (`by_case`: case id, full seconds).
+fn full_goal_verdict(total_s: f64, by_case: &[(&str, f64)]) -> String {
+    let on_two_cores_min = total_s / 120.0;
+    if on_two_cores_min <= 30.0 {
+        return format!("**Full-tier goal (30 min on 2 cores): met** (≈ {on_two_cores_min:.0} min).\n");
+    }
+    let mut top = by_case.to_vec();
+    top.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let top: Vec<String> = top.iter().take(4).map(|(id, s)| format!("{id} {s:.0} s")).collect();
+    format!(
+        "**Full-tier goal (30 min on 2 cores): not met** (≈ {on_two_cores_min:.0} min, {:.1}× over). The largest \
+         full tiers: {}. The economies below list what was measured for them; a cheaper variant that broke a \
+         case's band is marked rejected.\n",
+        on_two_cores_min / 30.0,
+        top.join(", ")
+    )
 }
 
 fn economies_section(w: &mut String) {
@@ -361,6 +388,14 @@ mod tests {
         let u = units_section();
         assert!(u.contains("lengths in R"), "{u}");
         assert!(!u.contains("## "), "{u}");
+    }
+
+    #[test]
+    fn full_goal_verdict_says_met_or_by_how_much() {
+        assert!(full_goal_verdict(3000.0, &[("a", 3000.0)]).contains("met** (≈ 25 min)"));
+        let v = full_goal_verdict(36_000.0, &[("small", 1.0), ("big", 30_000.0), ("mid", 4_999.0)]);
+        assert!(v.contains("not met** (≈ 300 min, 10.0× over)"), "{v}");
+        assert!(v.contains("big 30000 s, mid 4999 s, small 1 s"), "{v}");
     }
 
     #[test]
