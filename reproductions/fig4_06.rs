@@ -158,6 +158,45 @@ fn large_cot_tans(tans: &[f64]) -> Vec<f64> {
     tans.iter().copied().filter(|t| 1.0 / t >= ch4::E_RANGE.0).collect()
 }
 
+/// Bootstrap replicas of the spread change's standard error.
+const SPREAD_REPLICAS: u64 = 2000;
+/// Base seed of that bootstrap (any fixed value: the result depends only on it).
+const SPREAD_SEED: u64 = 4064;
+
+/// Sample sd of `v` (n − 1), `None` below two values.
+fn sd(v: &[f64]) -> Option<f64> {
+    Point::reduce(0.0, v).and_then(|p| p.sd)
+}
+
+/// Standard error of spread(hi) − spread(lo) by a bootstrap over lattice samples: in each
+/// replica, at every angle of `angles`, both sizes' samples (cot γ, β) are redrawn with
+/// replacement, and the spread (sd over the angles of the mean β) is recomputed. Replica r
+/// draws from `initial::rng_for(sample_seed(SPREAD_SEED, r))`: deterministic.
+fn spread_change_se(lo: &[(f64, f64)], hi: &[(f64, f64)], angles: &[f64]) -> Option<f64> {
+    use rand::RngExt;
+    let group = |s: &[(f64, f64)]| -> Vec<Vec<f64>> {
+        angles.iter().map(|a| s.iter().filter(|(c, _)| c == a).map(|(_, b)| *b).collect()).collect()
+    };
+    let (lo, hi) = (group(lo), group(hi));
+    if lo.iter().chain(&hi).any(|g| g.is_empty()) {
+        return None;
+    }
+    let diffs: Vec<f64> = (0..SPREAD_REPLICAS)
+        .filter_map(|r| {
+            let mut rng = crate::initial::rng_for(crate::initial::sample_seed(SPREAD_SEED, r));
+            let mut spread = |groups: &[Vec<f64>]| -> Option<f64> {
+                let means: Vec<f64> = groups
+                    .iter()
+                    .map(|g| (0..g.len()).map(|_| g[rng.random_range(0..g.len())]).sum::<f64>() / g.len() as f64)
+                    .collect();
+                sd(&means)
+            };
+            Some(spread(&hi)? - spread(&lo)?)
+        })
+        .collect();
+    sd(&diffs)
+}
+
 fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::SceneSpec {
     match prefix {
         "smooth" => ch4::scene(tan, ch4::POINTS, 0.0, seed),
@@ -256,7 +295,8 @@ impl Reproduction for Case {
         runs
     }
 
-    /// Full tier not cached: its own series beyond the pool (seven variants, 9800 impacts) at
+    /// Full tier not cached: its own series beyond the pool (seven 1600- and 400-point
+    /// variants, 9800 impacts, and the 6400-point series, 600) at
     /// the measured CPU time of a 1600-point impact, `shared::ch4::IMPACT_CPU_S` (an
     /// overestimate for the 400-point variant), and the 6400-point series at
     /// [`LARGE_IMPACT_CPU_S`].
@@ -362,7 +402,7 @@ impl Reproduction for Case {
             |s: &Series| -> Vec<f64> { s.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect() };
         let spread = |s: &Series, angles: &[f64]| -> Option<f64> {
             let m: Vec<f64> = s.points.iter().filter(|p| angles.contains(&p.x)).map(|p| p.mean).collect();
-            Point::reduce(0.0, &m).and_then(|p| p.sd)
+            sd(&m)
         };
         let mut flat = vec![];
         for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main), (LARGE_POINTS, &large)] {
@@ -372,13 +412,28 @@ impl Reproduction for Case {
             }
         }
         for (lo, hi, pending) in [
-            ((SMALL_POINTS, &small), (ch4::POINTS, &main), PENDING_SIZE_QUICK),
-            ((ch4::POINTS, &main), (LARGE_POINTS, &large), PENDING_6400_QUICK),
+            ((SMALL_POINTS, &small, "n400"), (ch4::POINTS, &main, MAIN), PENDING_SIZE_QUICK),
+            ((ch4::POINTS, &main, MAIN), (LARGE_POINTS, &large, "n6400"), PENDING_6400_QUICK),
         ] {
             let key = format!("beta_spread_change_{}_to_{}", lo.0, hi.0);
             let angles: Vec<f64> = large_cot(lo.1).into_iter().filter(|x| large_cot(hi.1).contains(x)).collect();
             match (spread(lo.1, &angles), spread(hi.1, &angles)) {
                 (Some(a), Some(b)) => {
+                    let se = spread_change_se(
+                        &ch4::samples_of(runs, lo.2, "beta"),
+                        &ch4::samples_of(runs, hi.2, "beta"),
+                        &angles,
+                    );
+                    if let Some(se) = se {
+                        out.values.insert(format!("{key}_se"), se);
+                    }
+                    out.notes.push(format!(
+                        "β spread over cot γ ≥ 2.5, {} → {} points: {a:.3} → {b:.3}, change {:+.3} ± {} (bootstrap over lattices, {SPREAD_REPLICAS} replicas).",
+                        lo.0,
+                        hi.0,
+                        b - a,
+                        se.map_or("-".into(), |s| format!("{s:.3}"))
+                    ));
                     out.values.insert(key, b - a);
                 }
                 _ => {
