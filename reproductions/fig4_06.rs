@@ -50,8 +50,8 @@
 //! full: every
 //! series (n400 included) at the 14 angles of `shared::ch4::tans` × 100 samples (≈ 10 min of CPU per 1600-point
 //! series with velocity Verlet, `shared::ch4`'s economy; less for 400 points).
-//! n6400 (6400 + 6400 points) at full only, and only at the six angles of the size comparison
-//! (cot γ ≥ 2.5) × 100 samples, at Δt = 2.5·10⁻⁴ R/c ([`LARGE_DT`]): at 10⁻³ and 5·10⁻⁴ R/c
+//! n6400 (6400 + 6400 points) at full only, at the 14 angles × 100 samples (the size comparison
+//! reads cot γ ≥ 2.5; the rest gives a Walton fit at 6400 points), at Δt = 2.5·10⁻⁴ R/c ([`LARGE_DT`]): at 10⁻³ and 5·10⁻⁴ R/c
 //! the runs stop with an energy error above 1 % (see [`LARGE_DT`]); ≈ 9.4 s of CPU an impact
 //! (`wp_resolution`, γ = 30°); session 9 measured 5.4 s an impact at cot γ ≥ 2.5, 3037 s for the
 //! series (≈ 27 min on two cores).
@@ -60,8 +60,12 @@
 //! 0.058, 0.073 at 400, 1600, 6400 points: changes −0.025 ± 0.055 and +0.016 ± 0.039 (bootstrap
 //! se over lattices), so no flattening is resolved (`beta_flattens_6400` is a known deviation,
 //! `beta_flattens_with_n` is inside its band by less than its error). At 6400 points the level
-//! moves: mean β +0.20 … +0.42 (1600: −0.15 … −0.03) and e 0.54 (1600: 0.70); 37 of 600 impacts
-//! stop with a disk point through a wall spring. Those are Eq 1.15's folded-surface fault
+//! moves: mean β +0.20 … +0.42 (1600: −0.15 … −0.03) and e 0.54 (1600: 0.70). Over the whole
+//! grid (1400 impacts, 6859 s) Walton's fit gives β0 = 0.191 ± 0.012, μ0 = 0.250 ± 0.002
+//! (e = 0.544, chi2/dof 25) and the sliding-branch slope μ0 = 0.181 ± 0.034 (1600 points:
+//! β0 = −0.33, slope 0.11): β0 rises with the point count. But 220 of the 1400 impacts stop with a
+//! disk point through a wall spring, 5–9 % at cot γ ≥ 2.5 and rising to 44 % at tan γ = 6, so the
+//! sliding branch at 6400 points rests on the impacts that survive. Those failures are Eq 1.15's folded-surface fault
 //! (`FoldRule`): six of them (lattices 4, 11, 32, 51, 64, 89), rebuilt with `restitution preset
 //! oblique --n-disk 6400 --n-wall 6400 --seed 10xx` with x0, Δt, integrator edited, fail at the
 //! same step under the printed rule and all complete under `FoldRule::Facing` (e = 0.43–0.61).
@@ -146,16 +150,10 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
                 .into_iter()
                 .map(|p| v(p, t.clone(), n))
                 .collect();
-            out.push(v("n6400", large_cot_tans(&t), n));
+            out.push(v("n6400", t.clone(), n));
             out
         }
     }
-}
-
-/// The angles of the size comparison: those of `tans` with cot γ ≥ 2.5 ([`ch4::E_RANGE`]'s
-/// lower end; the same test as the spread's in `reduce`).
-fn large_cot_tans(tans: &[f64]) -> Vec<f64> {
-    tans.iter().copied().filter(|t| 1.0 / t >= ch4::E_RANGE.0).collect()
 }
 
 /// Bootstrap replicas of the spread change's standard error.
@@ -440,6 +438,35 @@ impl Reproduction for Case {
                     out.pending.insert(key, pending.into());
                 }
             };
+        }
+        // The 6400-point series over the whole angle grid: Walton's fit and the sliding-branch
+        // slope, as for the main series (values and a note; no entry: the text has none).
+        if large.points.iter().any(|p| p.x < 1.0) {
+            match ch4::walton_fit(runs, "n6400", &large) {
+                Ok(w) => {
+                    out.values.insert("e_used_n6400".into(), w.e);
+                    if let Ok(f) = &w.fit {
+                        let (mu0, beta0) = (&f.params[0], &f.params[1]);
+                        out.values.insert("mu0_n6400".into(), mu0.value);
+                        out.values.insert("beta0_n6400".into(), beta0.value);
+                        out.notes.push(format!(
+                            "Walton fit at 6400 points (e = {:.3}, k = {:.4}): μ0 = {:.4} ± {:.4}, β0 = {:.3} ± {:.3}, chi2/dof = {}.",
+                            w.e,
+                            w.k,
+                            mu0.value,
+                            mu0.stderr,
+                            beta0.value,
+                            beta0.stderr,
+                            f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
+                        ));
+                    }
+                    if let Some((m, s)) = slope_mu0(&large, w.e, w.k) {
+                        out.values.insert("mu0_slope_n6400".into(), m);
+                        out.notes.push(format!("Sliding-branch slope at 6400 points: μ0 = {m:.4} ± {s:.4}."));
+                    }
+                }
+                Err(err) => out.notes.push(format!("Walton fit at 6400 points failed: {err}")),
+            }
         }
         out.series.push(Series {
             name: "beta flatness vs N".into(),
