@@ -63,7 +63,7 @@
 //! moves: mean β +0.20 … +0.42 (1600: −0.15 … −0.03) and e 0.54 (1600: 0.70). Over the whole
 //! grid (1400 impacts, 6859 s) Walton's fit gives β0 = 0.191 ± 0.012, μ0 = 0.250 ± 0.002
 //! (e = 0.544, chi2/dof 25) and the sliding-branch slope μ0 = 0.181 ± 0.034 (1600 points:
-//! β0 = −0.33, slope 0.11): β0 rises with the point count. But 220 of the 1400 impacts stop with a
+//! β0 = −0.33, slope 0.12): β0 rises with the point count. But 220 of the 1400 impacts stop with a
 //! disk point through a wall spring, 5–9 % at cot γ ≥ 2.5 and rising to 44 % at tan γ = 6, so the
 //! sliding branch at 6400 points rests on the impacts that survive. Those failures are Eq 1.15's folded-surface fault
 //! (`FoldRule`): six of them (lattices 4, 11, 32, 51, 64, 89), rebuilt with `restitution preset
