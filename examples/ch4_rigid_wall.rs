@@ -12,18 +12,11 @@
 //!
 //! `cargo run --release --example ch4_rigid_wall -- [samples] [tan,...]`, e.g. `-- 6 0.2,0.5,2`.
 
-use restitution::harness::Job;
+use restitution::harness::{Job, Point};
 use restitution::integrate::Method;
 use restitution::scene::presets::oblique_ch4_centred;
 use restitution::scene::spec::{InteractionSpec, SceneSpec, WallPoints};
 use std::time::Instant;
-
-fn mean_se(v: &[f64]) -> (f64, f64) {
-    let n = v.len() as f64;
-    let m = v.iter().sum::<f64>() / n;
-    let var = v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    (m, (var / n).sqrt())
-}
 
 /// The Ch. 4 scene with its elastic wall replaced by a rigid potential wall of the same a0, V0.
 fn rigid(mut scene: SceneSpec) -> SceneSpec {
@@ -79,8 +72,7 @@ fn main() {
             }
         }
         let f = |v: &[f64]| {
-            let (m, s) = mean_se(v);
-            format!("{m:.3}±{s:.3}")
+            Point::reduce(t, v).map_or("-".into(), |p| format!("{:.3}±{:.3}", p.mean, p.se.unwrap_or(f64::NAN)))
         };
         println!(
             "{t}\t{:.3}\t{}\t{}\t{}\t{}\t{}\t{}\t{ce:.1}\t{cr:.1}\t{}",

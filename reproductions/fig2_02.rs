@@ -459,9 +459,9 @@ impl Reproduction for Case {
 
         // Claim 4: changed neighbours at the largest speed ≤ 0.2 c, the most over orientations.
         let mut changed: Vec<(u32, f64, f64)> = vec![];
-        let mut v_max = f64::NAN;
-        for pr in p.plastic_runs() {
-            v_max = pr.v;
+        let plastic_runs = p.plastic_runs();
+        let v_max = plastic_runs.first().map_or(f64::NAN, |a| a.v);
+        for pr in plastic_runs {
             if let Some(r) = runs.iter().find(|r| r.spec.label == pr.label()) {
                 if let (Some(b), Some(f)) = (r.get("neighbours_broken"), r.get("neighbours_formed")) {
                     changed.push((pr.n, b, f));

@@ -294,17 +294,14 @@ impl Reproduction for Case {
     }
 
     /// Full tier not cached: its own series beyond the pool (seven 1600- and 400-point
-    /// variants, 9800 impacts, and the 6400-point series, 600) at
+    /// variants, 9800 impacts, and the 6400-point series, 1400) at
     /// the measured CPU time of a 1600-point impact, `shared::ch4::IMPACT_CPU_S` (an
     /// overestimate for the 400-point variant), and the 6400-point series at
     /// [`LARGE_IMPACT_CPU_S`].
     fn full_cost_estimate_s(&self) -> Option<f64> {
         let cfg = RunConfig::new(Fidelity::Full);
-        let large =
-            variants(&cfg).iter().filter(|v| v.prefix == "n6400").map(|v| v.tans.len() as u64 * v.samples).sum::<u64>()
-                as usize;
-        let rest = self.runs(&cfg).len() - ch4::main_plan(&cfg).len() - large;
-        Some(ch4::IMPACT_CPU_S * rest as f64 + LARGE_IMPACT_CPU_S * large as f64)
+        let per_impact = |prefix: &str| if prefix == "n6400" { LARGE_IMPACT_CPU_S } else { ch4::IMPACT_CPU_S };
+        Some(variants(&cfg).iter().map(|v| per_impact(v.prefix) * (v.tans.len() as u64 * v.samples) as f64).sum())
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
@@ -414,7 +411,8 @@ impl Reproduction for Case {
             ((ch4::POINTS, &main, MAIN), (LARGE_POINTS, &large, "n6400"), PENDING_6400_QUICK),
         ] {
             let key = format!("beta_spread_change_{}_to_{}", lo.0, hi.0);
-            let angles: Vec<f64> = large_cot(lo.1).into_iter().filter(|x| large_cot(hi.1).contains(x)).collect();
+            let hi_angles = large_cot(hi.1);
+            let angles: Vec<f64> = large_cot(lo.1).into_iter().filter(|x| hi_angles.contains(x)).collect();
             match (spread(lo.1, &angles), spread(hi.1, &angles)) {
                 (Some(a), Some(b)) => {
                     let se = spread_change_se(

@@ -280,14 +280,15 @@ impl Reproduction for Case {
             ));
             out.series.push(ext);
         }
-        let t = c5::tally(runs, "ext");
-        if t.0 + t.1 > 0 {
-            out.notes.push(c5::failure_note("beyond the sweep (`ext`)", &t));
-        }
-        for p in ["vn", "small", "slow"] {
+        for (p, what) in [
+            ("ext", "beyond the sweep (`ext`)"),
+            ("vn", "Ch. 5.4 variant `vn`"),
+            ("small", "Ch. 5.4 variant `small`"),
+            ("slow", "Ch. 5.4 variant `slow`"),
+        ] {
             let t = c5::tally(runs, p);
             if t.0 + t.1 > 0 {
-                out.notes.push(c5::failure_note(&format!("Ch. 5.4 variant `{p}`"), &t));
+                out.notes.push(c5::failure_note(what, &t));
             }
         }
         let s = match main {
