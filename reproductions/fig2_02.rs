@@ -77,15 +77,15 @@
 //!
 //! **Cost.** quick: 34 runs, ≈ 40 s of CPU (measured `user` time; wall ≈ 70 s with other jobs
 //! on the machine). full: 139 runs, 2083 s of summed run time, 23 min elapsed on two cores
-//! (`restitution run fig2_02 --full --threads 2`, session 9; the 96 RK4 main runs take 6–90 s
-//! each). Session 4's estimate from a 2-orientation grid on a loaded machine was 9500 s.
+//! (`restitution run fig2_02 --full --threads 2`, commit 737d2c0d; the 96 RK4 main runs take 6–90 s
+//! each). The earlier estimate from a 2-orientation grid on a loaded machine (commit 74fcfb65) was 9500 s.
 //!
-//! **Full findings (session 9, 12 RK4 orientations).** Model A's mean e is 0.9933, 0.9955,
+//! **Full findings (commit 737d2c0d, 12 RK4 orientations).** Model A's mean e is 0.9933, 0.9955,
 //! 0.9931, 0.9896, 0.9876, 0.9705, 0.9481 at 0.002 … 0.15 c (monotone but for the lowest step,
 //! +0.0022 at 1.2 se) and 0.723 (sd 0.199) at 0.2 c: there 8 of the 12 orientations deform
 //! plastically (144–818 neighbour pairs changed, e = 0.42–0.85; n = 1, 2, 9, 10 stay elastic at
-//! e ≈ 0.92), so `no_plastic_deformation_up_to_0_2c` is a known deviation at full (until session 9
-//! only orientation 1 was compared). The low-speed gap stays below 0.01 at every speed.
+//! e ≈ 0.92), so `no_plastic_deformation_up_to_0_2c` is a known deviation at full (before commit
+//! 737d2c0d only orientation 1 was compared). The low-speed gap stays below 0.01 at every speed.
 //!
 //! **Reference data:** `reference-data/fig2_02.json`.
 
@@ -224,7 +224,7 @@ impl Plan {
     }
 
     /// The runs whose final positions are compared with the initial ones: the largest
-    /// speed ≤ 0.2 c, every orientation, main method. (Until session 9 only orientation 1
+    /// speed ≤ 0.2 c, every orientation, main method. (Before commit 737d2c0d only orientation 1
     /// was compared; the full tier's 12 orientations showed e from 0.42 to 0.93 at 0.2 c.)
     fn plastic_runs(&self) -> Vec<ARun> {
         let v = self.speeds_a.iter().copied().filter(|&v| v <= 0.2).fold(0.0, f64::max);
@@ -359,7 +359,7 @@ impl Reproduction for Case {
     }
 
     /// Full tier not cached: module doc, **Cost**: the 12-orientation full grid took 2083 s of
-    /// run time (session 9, an idle machine).
+    /// run time (commit 737d2c0d, an idle machine).
     fn full_cost_estimate_s(&self) -> Option<f64> {
         Some(2100.0)
     }

@@ -12,10 +12,11 @@
 //! (below); one run is repeated with the dissertation's RK4 at 1.6·10⁻³ √(m/κ)
 //! (`presets::model_a_dt`) to show that neither the method nor Δt matters (`dt_sensitivity`).
 //!
-//! **Economy (session 6).** The dissertation's steps (RK4 1.6·10⁻³, Forest–Ruth 5·10⁻³ √(m/κ))
-//! cost 2500 and 600 force evaluations per √(m/κ); PEFRL at 0.1 √(m/κ) costs 40, 15× less than
-//! Forest–Ruth. Velocity Verlet at 0.25 √(m/κ) (`wp_resolution`) would cost 4 but its energy
-//! error, 2.6·10⁻⁵ at R = 20 d0 and 4.5·10⁻⁶ at 40 d0, breaks this case's 10⁻⁶ band.
+//! **Economy (`model_a_pefrl`, commit 82c7a328).** The dissertation's steps (RK4 1.6·10⁻³,
+//! Forest–Ruth 5·10⁻³ √(m/κ)) cost 2500 and 600 force evaluations per √(m/κ); PEFRL at 0.1 √(m/κ)
+//! costs 40, 15× less than Forest–Ruth. Velocity Verlet at 0.25 √(m/κ) (`wp_resolution`) would cost
+//! 4 but its energy error, 2.6·10⁻⁵ at R = 20 d0 and 4.5·10⁻⁶ at 40 d0, breaks this case's 10⁻⁶
+//! band.
 //!
 //! Times are in R/c, so Eq. 1.11 predicts one curve for every R (t_f c/R = π √(ln(4c/v))).
 //! a0 is kept at 500/R for every size: the finite-a0 correction goes as 1/(a0 R) (Ch. 2.1.2),

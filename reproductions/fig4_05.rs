@@ -29,7 +29,7 @@
 //! each way) gave e on 2.5 ≤ cot γ ≤ 6 = 0.729 ± 0.020 with polar sampling against
 //! 0.688 ± 0.016 by area, and no plateau of β either way.
 //!
-//! **Speed probe (session 5).** Is our material merely "slower" than the dissertation's (a units
+//! **Speed probe (commit 74fcfb65).** Is our material merely "slower" than the dissertation's (a units
 //! reading, see `fig4_03`)? `cargo run --release --example ch4_speed_scan -- 0.07,0.1 12
 //! 0.15,0.2,0.25,0.3,0.4` (the pool's scene and seeds, 12 samples, 120 impacts, ≈ 2.5 min of
 //! CPU): e at cot γ = 6.7, 5, 4, 3.3, 2.5 is 0.83, 0.82, 0.81, 0.81, 0.79 at v_n = 0.07c

@@ -38,7 +38,7 @@
 //! same angles). Size: the spread (sd) of the per-angle mean β over the angles at cot γ ≥ 2.5, per point
 //! count (series `beta flatness vs N`).
 //!
-//! **Speed probe (session 5).** At v_n = 0.07c e meets the dissertation's 0.8 but β stays far below
+//! **Speed probe (commit 74fcfb65).** At v_n = 0.07c e meets the dissertation's 0.8 but β stays far below
 //! β0 = 0.56: a speed (units) factor explains e, not β (measurements and command in `fig4_05`).
 //!
 //! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 26 s of CPU); smooth 3 angles
@@ -53,10 +53,10 @@
 //! n6400 (6400 + 6400 points) at full only, at the 14 angles × 100 samples (the size comparison
 //! reads cot γ ≥ 2.5; the rest gives a Walton fit at 6400 points), at Δt = 2.5·10⁻⁴ R/c ([`LARGE_DT`]): at 10⁻³ and 5·10⁻⁴ R/c
 //! the runs stop with an energy error above 1 % (see [`LARGE_DT`]); ≈ 9.4 s of CPU an impact
-//! (`wp_resolution`, γ = 30°); session 9 measured 5.4 s an impact at cot γ ≥ 2.5, 3037 s for the
-//! series (≈ 27 min on two cores).
+//! (`wp_resolution`, γ = 30°); the six-angle run (commit 7d4ef153) measured 5.4 s an impact at
+//! cot γ ≥ 2.5, 3037 s for the series (≈ 27 min on two cores).
 //!
-//! **Size (full, session 9).** The spread (sd over cot γ = 2.5 … 10 of the mean β) is 0.083,
+//! **Size (full, commits 7d4ef153 and b1928614).** The spread (sd over cot γ = 2.5 … 10 of the mean β) is 0.083,
 //! 0.058, 0.073 at 400, 1600, 6400 points: changes −0.025 ± 0.055 and +0.016 ± 0.039 (bootstrap
 //! se over lattices), so no flattening is resolved (`beta_flattens_6400` is a known deviation,
 //! `beta_flattens_with_n` is inside its band by less than its error). At 6400 points the level
@@ -100,18 +100,18 @@ const PENDING_6400_QUICK: &str = "6400 + 6400 points are run at full fidelity on
 Δt = 2.5·10⁻⁴ R/c, ≈ 5.4 s of CPU an impact, ≈ 50 min): a quick tier's few samples would not resolve the spread \
 (`PENDING_SIZE_QUICK`'s reason).";
 
-/// Points of the large system (Ch. 4.4's size paragraph; issue 7 asks for 400, 1600, 6400).
+/// Points of the large system (Ch. 4.4's size paragraph; the sizes run are 400, 1600 and 6400).
 const LARGE_POINTS: usize = 6400;
 /// Time step of the large system, R/c. At 6400 + 6400 points Δt = 10⁻³ R/c stops with an
 /// energy error of 1.1 % at t = 4 R/c and 5·10⁻⁴ R/c with 1.0 % at t = 7 R/c (tan γ = 0.2,
-/// seed 1, session 5). The contact force is cut off at l_th = the disk's mean bond length
+/// seed 1, commit c674a86e). The contact force is cut off at l_th = the disk's mean bond length
 /// (Eq 1.16), which halves at 6400 points, so the force jumps by a0V0 e^(−a0 l_th) ≈
 /// 45000 e^(−300 l_th) m c²/R per point at the cut-off (≈ 60 at 6400 points against ≈ 0.1 at
 /// 1600); a step across a jump errs in energy by ≈ jump × v Δt, first order in Δt. At
 /// 2.5·10⁻⁴ R/c the run completes (γ = 30°: energy error 0.42 %), as in `wp_resolution`.
 const LARGE_DT: f64 = 2.5e-4;
-/// Measured CPU seconds of one 6400 + 6400-point impact at [`LARGE_DT`] (session 9's n6400
-/// series: 3037 s for 563 completed impacts, velocity Verlet), for the full-cost estimate.
+/// Measured CPU seconds of one 6400 + 6400-point impact at [`LARGE_DT`] (the n6400
+/// series of commit 7d4ef153: 3037 s for 563 completed impacts, velocity Verlet), for the full-cost estimate.
 const LARGE_IMPACT_CPU_S: f64 = 5.4;
 
 /// The dissertation's Walton parameters (Ch. 4.3): e, μ0, β0, and k = 3 (Ch. 4.4, Eq 4.7).

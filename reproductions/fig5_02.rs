@@ -24,23 +24,23 @@
 //! **Why two readings.** In the bond-length reading every soft-wall impact tried blows up
 //! (`Fault::Penetration`, 3–50 R/c into the contact) at γ = 0°, 45°, 60°, 80°, for δ = 0.03,
 //! 0.02, 0.01 R, at |v| = 0.05 c and 0.03 c, for the 400 + 2000 system and at Δt = 2.5·10⁻⁴ R/c
-//! (sessions 3–5). Two causes were found (REPORT.md, `random_lattice_ka_units` and
+//! (commits b59da44d, 32905a1d, 2c086848). Two causes were found (REPORT.md, `random_lattice_ka_units` and
 //! `eq1_15_folded_surface`): the soft wall's sound speed is ≈ 0.09 c, so the impact is at
 //! Mach ≈ 1.1 and the disk sinks 1.4–1.8 R into the 2 R wall; and the wall's surface folds into
 //! zero-width fingers in the rough disk's notches, where Eq. 1.15's "nearest spring" is the
 //! finger's far side and reports a penetration that never happened (`examples/ch5_penetration`).
 //! The stiff reading takes the wall to Mach ≈ 0.16 and the facing rule handles the folds; the
-//! literal rule still fails there (session 7, `examples/ch5_stiffness_probe`).
+//! literal rule still fails there (commit 3737bce8, `examples/ch5_stiffness_probe`).
 //!
 //! **Measured (stiff reading, `cargo run --release --example ch5_stiffness_probe -- 24.3 3 facing
-//! 0.5 4.5 10`, session 8, at Δt = 10⁻³/√24.3 R/c).** Every impact completes, ≈ 7 s each (≈ 1.2 s at
+//! 0.5 4.5 10`, commit 0c7af297, at Δt = 10⁻³/√24.3 R/c).** Every impact completes, ≈ 7 s each (≈ 1.2 s at
 //! `STIFF_DT`), energy error ≤ 7·10⁻⁵,
 //! contacts of 12–26 R/c; e = 0.66, 0.63, 0.68 at Ψ₁ = 0.5; 1.04, 1.16, 0.89 at 4.5; 0.94, 1.13,
 //! 0.90 at 10. The disk's centre goes ≈ 0.45 R down at Ψ₁ = 0.5, so |x_c − x_a| from the
 //! compression is ≈ 0.9 R rather than the text's 0.55 R; e at near-normal incidence is ≈ 0.66,
 //! below the text's e_α = 0.95.
 //!
-//! **Full fidelity (session 8, `restitution run fig5_02 fig5_04 fig5_07 --full`, 1492 runs, 2363 s
+//! **Full fidelity (commit 4c437e73, `restitution run fig5_02 fig5_04 fig5_07 --full`, 1492 runs, 2363 s
 //! of summed run time, 14 min on 2 cores).** 1198 of 1200 stiff-reading impacts complete (the two
 //! others stop with a disk point inside the wall at Δt = 2.03·10⁻⁴ R/c as well). The mean e rises
 //! monotonically from 0.60 (Ψ₁ = 0.25) to 0.975 ± 0.016 (Ψ₁ = 10): it approaches 1 without
@@ -73,7 +73,7 @@
 //! **Reference data:** `reference-data/fig5_02.json`.
 
 use super::shared::ch5::{self as c5, Reading, E_ALPHA, NU_DISSERTATION, NU_OURS, POINTS, SOFT, SPEED, STIFF};
-use crate::harness::{Curve, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::harness::{FailureBound, Curve, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// The slow impact speed of Ch. 5.4, c.
 const SLOW: f64 = 0.01;
@@ -90,7 +90,7 @@ const VN_MAX_PSI1: f64 = 2.0;
 
 /// Ψ₁ beyond the sweep, full fidelity only (`ext_*`, 100 lattices each): the mean e is still rising
 /// at Ψ₁ = 10. Reported as a series and a note; no entry reads it, so the entries stay on the
-/// planned grid. Session 8: 0.979 ± 0.019, 0.974 ± 0.023, 0.935 ± 0.031 at Ψ₁ = 12.5, 15, 20 (a
+/// planned grid. Measured (commit 018295c6): 0.979 ± 0.019, 0.974 ± 0.023, 0.935 ± 0.031 at Ψ₁ = 12.5, 15, 20 (a
 /// 20-lattice probe had put Ψ₁ = 15 at 1.03 ± 0.04: `CH5_PROBE_DT=1e-3 cargo run --release
 /// --example ch5_stiffness_probe -- 24.3 20 facing 15 20`).
 const EXT_PSI1: [f64; 3] = [12.5, 15.0, 20.0];
@@ -128,10 +128,8 @@ impl Reproduction for Case {
         Some("ch5")
     }
 
-    fn expects_failures(&self) -> bool {
-        // The bond-length probe blows up (module doc): whether its runs complete is an entry, as
-        // is whether the stiff sweep's do.
-        true
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(runs, "the bond-length probe blows up by design (module doc); the stiff sweep's completed fraction is the entry stiff_runs_completing")
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
@@ -161,7 +159,7 @@ impl Reproduction for Case {
     }
 
     /// Full tier when not cached (the `ch5` pool's soft-wall runs are counted here): the plan's
-    /// runs at 1.68 s each, measured with `--samples 20` (session 8: 532 runs, 892 s of summed run
+    /// runs at 1.68 s each, measured with `--samples 20` (commit 4c437e73: 532 runs, 892 s of summed run
     /// time).
     fn full_cost_estimate_s(&self) -> Option<f64> {
         Some(1.68 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)

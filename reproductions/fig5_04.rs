@@ -20,7 +20,7 @@
 //! place a peak or fit two parameters: the entries are `pending` there and computed at full
 //! fidelity. Measured with `examples/ch5_stiffness_probe` (4 lattices): mean μ = 0.17, 0.24,
 //! 0.40, 0.34, 0.33, 0.33, 0.33 at Ψ₁ = 0.5, 1, 2, 3, 4.5, 6, 8, a peak near 2 rather than 3.
-//! Full fidelity (session 8, 12 angles × 100 lattices): μ rises from 0.09 to 0.358 at Ψ₁ = 2 and 3
+//! Full fidelity (commit 4c437e73, 12 angles × 100 lattices): μ rises from 0.09 to 0.358 at Ψ₁ = 2 and 3
 //! and stays at 0.34–0.35 up to Ψ₁ = 10: `psi1_at_mu_peak` = 2 (reproduced, at the band's edge;
 //! a plateau more than a peak); the Eq. 5.10 fit gives ζ = 2.0, η_tρ = 0.254 c/R with χ²/dof = 61
 //! (known deviations: the fitted curve peaks near Ψ₁ = 4.5 and falls where the data level off).
@@ -52,12 +52,6 @@ impl Reproduction for Case {
 
     fn pool(&self) -> Option<&'static str> {
         Some("ch5")
-    }
-
-    fn expects_failures(&self) -> bool {
-        // A few stiff-reading impacts stop with a disk point inside the wall (2 of 1200 at full
-        // fidelity); fig5_02's `stiff_runs_completing` judges them, the means leave them out.
-        true
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

@@ -16,15 +16,15 @@
 //! the highest wall point, the contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`);
 //! μ is kept as a series (the caption's quantity).
 //!
-//! **Full fidelity (sessions 8–9, `restitution run fig5_05 --full`, 1800 runs, 4570 s of summed
+//! **Full fidelity (commits 9bad7907 and ad95416e, `restitution run fig5_05 --full`, 1800 runs, 4570 s of summed
 //! run time).** 2 runs stop with an energy error above 1 %. The mean e is 0.92 at Ψ₁ = 0.25 and
 //! 0.5, 0.95 at 1, reaches 1 at Ψ₁ = 1.56 and rises steadily to 1.95 ± 0.06 at Ψ₁ = 10 (400
-//! lattices; session 8's 100 gave 2.11 ± 0.14); the lattice-to-lattice sd grows from 0.1 to 1.3.
+//! lattices; the 100 of commit 9bad7907 gave 2.11 ± 0.14); the lattice-to-lattice sd grows from 0.1 to 1.3.
 //! So e exceeds 1 (`e_max` = 1.95, reproduced: the claim is e > 1), but early and gradually:
 //! `psi1_cross_one` and `e_spread_below_4` are known deviations. (`e_max`'s upper band edge, 2,
 //! was reasoned at Ψ₁ ≈ 1.7; at Ψ₁ = 10 energy allows e up to √(1 + Ψ₁²) ≈ 10. The band is left
 //! as written before the run.)
-//! In the bond-length reading (session 6: k_a read as
+//! In the bond-length reading (commit 72c87ea8: k_a read as
 //! k_a m c²/ℓ², Δt = 10⁻³ R/c, 63 of 1200 runs failing by penetration) the mean e rose from
 //! 0.62 to 1.08, reaching 1 at Ψ₁ = 7.2; that reading is not run any more.
 //!
@@ -41,9 +41,9 @@
 //! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
 //! otherwise it is `pending` with the measured standard error and the samples it would need.
 //!
-//! **Integrator (economy, session 6, measured in the bond-length reading).** Velocity Verlet
-//! instead of Forest–Ruth at the same step, one force evaluation a step instead of three. Over the
-//! quick tier's 36 impacts, paired by scene:
+//! **Integrator (economy `ch5_velocity_verlet`, commit edff248b, measured in the bond-length
+//! reading).** Velocity Verlet instead of Forest–Ruth at the same step, one force evaluation a
+//! step instead of three. Over the quick tier's 36 impacts, paired by scene:
 //! Δe = −0.002 ± 0.002 (mean ± se, per-impact sd 0.010), largest relative energy error 4.7·10⁻⁴
 //! against Forest–Ruth's 5.8·10⁻⁴; run time 29 s against 190 s (the latter summed on a loaded
 //! machine); `e_spread_below_4` 0.119 against 0.11, the pending `e_max` and `psi1_cross_one` still
@@ -53,7 +53,7 @@
 //! ≈ 35 s of CPU; no entry resolves, the test checks that the impacts complete);
 //! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples, and 200, 300,
 //! 400 at Ψ₁ = 6, 8, 10 ([`full_samples`], from the measured spread) = 1800 impacts; the first
-//! 1200 took 2770 s of summed run time (session 8, two processes on the 2 cores).
+//! 1200 took 2770 s of summed run time (commit 9bad7907, two processes on the 2 cores).
 //!
 //! **Reference data:** `reference-data/fig5_05.json`.
 
@@ -92,8 +92,8 @@ fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
 }
 
 /// Lattice samples at Ψ₁ = `psi1` at full fidelity: the dissertation's 100 (Ch. 5.1), raised
-/// where session 8's 100-sample run gave a standard error of the mean e above [`SE_MAX`] (issue
-/// 9: "sample count chosen from the convergence data to meet the band"): the lattice-to-lattice
+/// where the 100-sample run of commit 9bad7907 gave a standard error of the mean e above [`SE_MAX`] (the
+/// sample count is chosen from the measured spread to meet the band): the lattice-to-lattice
 /// sd was 0.88, 1.13, 1.38 at Ψ₁ = 6, 8, 10, so (sd/SE_MAX)² = 157, 258, 388 samples, rounded
 /// up to the hundred. Below Ψ₁ = 6 the se was ≤ 0.063 with 100.
 fn full_samples(psi1: f64) -> usize {

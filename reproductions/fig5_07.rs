@@ -18,7 +18,7 @@
 //!
 //! **Status.** The sweep runs in the stiff reading (`fig5_02`: the bond-length reading's soft-wall
 //! impacts blow up). The quick tier's two angles are too few for the comparison (`pending`); it is
-//! computed at full fidelity. Full fidelity (session 8): the measured e_α falls from 0.59–0.67
+//! computed at full fidelity. Full fidelity (commit 4c437e73): the measured e_α falls from 0.59–0.67
 //! (Ψ₁ ≤ 2) to 0.26 (Ψ₁ = 10) with ν = 0.075; Eq. 5.5 with it follows the simulated e within an
 //! rms relative difference of 6.6 % (4.9 % with our ν = 0.253): reproduced.
 //!
@@ -47,12 +47,6 @@ impl Reproduction for Case {
 
     fn pool(&self) -> Option<&'static str> {
         Some("ch5")
-    }
-
-    fn expects_failures(&self) -> bool {
-        // A few stiff-reading impacts stop with a disk point inside the wall (2 of 1200 at full
-        // fidelity); fig5_02's `stiff_runs_completing` judges them, the means leave them out.
-        true
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

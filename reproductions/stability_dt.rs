@@ -1,4 +1,4 @@
-//! # Stability limits — the largest stable time step of each integrator (issue 9)
+//! # Stability limits — the largest stable time step of each integrator
 //!
 //! **Claim.** Not a figure of the dissertation: it chose its steps (RK4 at
 //! Δt = 1.6·10⁻³ √(m/κ), Forest–Ruth at 5·10⁻³ √(m/κ) in Ch. 2.1.3; 10⁻³ R/c in Ch. 4–5)
@@ -33,7 +33,7 @@
 //!
 //! **Reference data:** `reference-data/stability_dt.json`.
 
-use crate::harness::{
+use crate::harness::{FailureBound, 
     Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
 };
 use crate::integrate::Method;
@@ -119,8 +119,8 @@ impl Reproduction for Case {
          the limit goes as 1/(a0 v) and the methods rank as their linear stability bounds."
     }
 
-    fn expects_failures(&self) -> bool {
-        true
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(runs, "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement")
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

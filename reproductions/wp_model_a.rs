@@ -1,4 +1,4 @@
-//! # Work–precision — model A on the potential wall (issue 9)
+//! # Work–precision — model A on the potential wall
 //!
 //! **Claim.** Not a figure of the dissertation. Ch. 2.1.3 says that model A run with RK4 at
 //! Δt = 1.6·10⁻³ √(m/κ) and with the 4th-order symplectic scheme at 5·10⁻³ √(m/κ) shows "no
@@ -22,7 +22,7 @@
 //! **Reference data:** `reference-data/wp_model_a.json`.
 
 use super::shared::wp::{plot, reduce_sweep, Sweep};
-use crate::harness::{HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::harness::{FailureBound, HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::integrate::Method;
 use crate::scene::presets;
 use std::collections::BTreeMap;
@@ -79,8 +79,8 @@ impl Reproduction for Case {
          dissertation's RK4 and Forest–Ruth steps give the same e."
     }
 
-    fn expects_failures(&self) -> bool {
-        true
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(runs, "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement")
     }
 
     fn runs(&self, _cfg: &RunConfig) -> Vec<RunSpec> {

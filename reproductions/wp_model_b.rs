@@ -1,10 +1,10 @@
-//! # Work–precision — model B on the potential wall (issue 9)
+//! # Work–precision — model B on the potential wall
 //!
 //! **Claim.** Not a figure of the dissertation. Model B was run with "the fourth order
 //! symplectic integral method with Δt = 5.0 × 10⁻³ R/c" (Ch. 2.1.3). Here the error of e of
 //! each integrator is charted against the work, and the measured convergence orders are
 //! checked against the methods' orders (RK4 4, velocity Verlet 2, Forest–Ruth 4, PEFRL 4).
-//! All four integrators run on model B (session 5 lifted `ModelB::validate`'s restriction to
+//! All four integrators run on model B (commit 97aaa2b5 lifted `ModelB::validate`'s restriction to
 //! the symplectic compositions). How e converges in the number of modes and in a0 is fig2_02's business (its
 //! tables `e vs 1/sqrt(N)` and `e vs 1/(a0 R)`).
 //!
@@ -25,7 +25,7 @@
 //! **Reference data:** `reference-data/wp_model_b.json`.
 
 use super::shared::wp::{plot, reduce_sweep, Sweep};
-use crate::harness::{HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::harness::{FailureBound, HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::integrate::Method;
 use crate::modal::{ImpactRun, ModelB};
 use std::collections::BTreeMap;
@@ -77,8 +77,8 @@ impl Reproduction for Case {
          Forest–Ruth step 5·10⁻³ R/c is converged."
     }
 
-    fn expects_failures(&self) -> bool {
-        true
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(runs, "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement")
     }
 
     fn runs(&self, _cfg: &RunConfig) -> Vec<RunSpec> {

@@ -1,4 +1,4 @@
-//! # Work–precision — the Ch. 4 oblique disk–wall scene (issue 9)
+//! # Work–precision — the Ch. 4 oblique disk–wall scene
 //!
 //! **Claim.** Not a figure of the dissertation. Ch. 4.1 runs the random disk on the random
 //! wall with "the fourth order symplectic numerical method with the time step Δt ≃ 10⁻³ R/c".
@@ -27,18 +27,18 @@
 //! **Measured (quick, 400 + 400 points, Δt = 10⁻³ … 10⁻² R/c, reference PEFRL at 2·10⁻⁴).**
 //! The dissertation's step: |Δe| = 1.1·10⁻⁶ (30°), 3.5·10⁻⁴ (70°); |Δβ| = 1.7·10⁻⁵, 3.0·10⁻⁵.
 //! Apparent orders (30°/70°): Forest–Ruth 1.03/−0.06, PEFRL 0.82/1.31, RK4 1.64/1.77, velocity
-//! Verlet 2.17/2.05 (session 5's grid, down to 3.2·10⁻⁴ R/c with the reference at 10⁻⁴: 0.32/0.09,
-//! 0.83/0.98, 1.16/0.60, 1.49/1.71): errors scatter between 10⁻⁷ and 10⁻³ instead of falling as
-//! Δt^p, and the symplectic methods' energy errors fall only slowly (Forest–Ruth at 70°: 2.3·10⁻⁴
-//! at 10⁻² R/c, 1.6·10⁻⁶ at 3.2·10⁻⁴). At 400 points a0 l_th ≈ 26, so the threshold jump
-//! (∝ e^{−a0 l_th}) is negligible and the valley switches dominate. **Which method:** on this
-//! scene a higher order buys nothing; the cheapest to |Δe| ≤ 10⁻⁴ on session 5's grid was
+//! Verlet 2.17/2.05 (the quick grid of commit b3a549bf, down to 3.2·10⁻⁴ R/c with the reference at
+//! 10⁻⁴: 0.32/0.09, 0.83/0.98, 1.16/0.60, 1.49/1.71): errors scatter between 10⁻⁷ and 10⁻³ instead
+//! of falling as Δt^p, and the symplectic methods' energy errors fall only slowly (Forest–Ruth at
+//! 70°: 2.3·10⁻⁴ at 10⁻² R/c, 1.6·10⁻⁶ at 3.2·10⁻⁴). At 400 points a0 l_th ≈ 26, so the threshold
+//! jump (∝ e^{−a0 l_th}) is negligible and the valley switches dominate. **Which method:** on this
+//! scene a higher order buys nothing; the cheapest to |Δe| ≤ 10⁻⁴ on the grid of b3a549bf was
 //! velocity Verlet at 30° (147 force evaluations per R/c, against Forest–Ruth's 300) and
 //! Forest–Ruth at 70° (440, velocity Verlet 464), and nothing reaches 10⁻⁸. For the statistics of
 //! Figs 4.5–4.7 (sample spread ≈ 0.05) any stable step is converged: the Ch. 4 pool now runs
 //! velocity Verlet at 10⁻³ R/c (`shared::ch4`, `reproductions/shared/economies.rs`).
 //!
-//! **At the dissertation's 1600 + 1600 points (session 5 probes, `restitution preset oblique`, seed
+//! **At the dissertation's 1600 + 1600 points (probes of commit 8910169a, `restitution preset oblique`, seed
 //! 1).** Single impacts are far from converged: e = 0.6510 (Forest–Ruth 10⁻³ R/c) against 0.6762
 //! (PEFRL 2.5·10⁻⁴) at γ = 30°, β −0.247 against −0.322; at γ = 70° e 0.525 against 0.524, β
 //! −0.707 against −0.690. (At 1600 points a0 l_th ≈ 13 and the threshold jump, ≈ 0.1 m c²/R a
@@ -48,14 +48,14 @@
 //! the dissertation's 10⁻³. Velocity Verlet at 3·10⁻³ R/c (stable, energy error ≈ 10⁻⁴, ≈ 6× less
 //! CPU than Forest–Ruth at 10⁻³) gives over cot γ = 6.7 … 2.5 (12 samples each) e = 0.712, 0.705,
 //! 0.699, 0.677, 0.679 against Forest–Ruth's 0.709, 0.702, 0.697, 0.680, 0.672, and β within its
-//! standard error (≈ 0.2). Session 6 paired the pool's 108 quick impacts: 3·10⁻³ R/c is rejected
+//! standard error (≈ 0.2). Commit 06a89d8e paired the pool's 108 quick impacts: 3·10⁻³ R/c is rejected
 //! (its energy errors at grazing incidence break fig4_05's `e_error_from_energy` band), velocity
 //! Verlet at 10⁻³ R/c is adopted (`reproductions/shared/economies.rs`).
 //!
 //! Work, orders and the error floor: `reproductions/shared/wp.rs`.
 //!
 //! **Fidelities.** quick: 400 + 400 points, Δt = 10⁻³ … 10⁻² R/c and the reference at 2·10⁻⁴
-//! (≈ 45 s of run time; the steps below 10⁻³ were 62 % of session 5's 175 s); full: the
+//! (≈ 45 s of run time; the steps below 10⁻³ were 62 % of the earlier grid's 175 s, commit d78d5bd9); full: the
 //! dissertation's 1600 + 1600 points, Δt = 3.2·10⁻⁴ … 10⁻² R/c, reference at 10⁻⁴ (364 s of run
 //! time measured, on a loaded machine).
 //!
@@ -70,7 +70,7 @@
 
 use super::shared::wp::{plot_tags, reduce_sweep, Sweep};
 use crate::fit::linear;
-use crate::harness::{Fidelity, HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::harness::{FailureBound, Fidelity, HarnessError, Job, Outcome, Reproduction, RunConfig, RunResult, RunSpec};
 use crate::integrate::Method;
 use crate::scene::presets;
 use std::collections::BTreeMap;
@@ -181,8 +181,8 @@ impl Reproduction for Case {
          integrator's error falls as Δt to its order (2 for velocity Verlet, 4 for the others)."
     }
 
-    fn expects_failures(&self) -> bool {
-        true
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(runs, "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement")
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

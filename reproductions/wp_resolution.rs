@@ -1,8 +1,8 @@
-//! # Resolution — e and β against the size of the model, and what it costs (issue 9)
+//! # Resolution — e and β against the size of the model, and what it costs
 //!
-//! **Claim.** Not a figure of the dissertation. Issue 9 asks for "e and β against the number of
-//! lattice points (400 to 25 000) and the wall time; model B against modes and quadrature
-//! points", so that each scene is modelled no bigger than its band needs. Operational claims:
+//! **Claim.** Not a figure of the dissertation. e and β are measured against the number of
+//! lattice points (400 to 25 000) and the wall time, and model B against its modes and quadrature
+//! points, so that each scene is modelled no bigger than its band needs. Operational claims:
 //! model A's e at 0.1c changes by less than 0.01 (the band of Fig. 2.2's comparisons) from the
 //! dissertation's R = 20 d0 to 40 d0; the Ch. 4 ensemble's e and β at γ = 30° change by less than
 //! the bands of Figs 4.5 and 4.6 (0.05 and 0.1) from 400 to 1600 points and from 1600 to 6400;
@@ -26,7 +26,7 @@
 //! * Model B (`modal`, Forest–Ruth at 5·10⁻³ R/c, v = 0.1c): N = 50, 110, 200, 437 modes (quick) and
 //!   760, 1189 (full), and N = 437 at twice the default quadrature points.
 //!
-//! **Measured (quick, session 6).**
+//! **Measured (quick, commits 9da47ce3 and 7c184790).**
 //! * Model A, e at 0.1c for R/d0 = 10, 20, 40, 60, 80 (367 … 23 233 points): 0.9463, 0.9706,
 //!   0.9661, 0.9651, 0.9644; |e(Δt) − e(Δt/2)| ≤ 5.8·10⁻⁴; 0.58 s of CPU for the 23 233-point
 //!   impact (velocity Verlet at 0.25 √(m/κ); the dissertation's Forest–Ruth at 5·10⁻³ √(m/κ)
@@ -55,7 +55,7 @@
 //! **Reference data:** `reference-data/wp_resolution.json`.
 
 use super::shared::ch4;
-use crate::harness::{
+use crate::harness::{FailureBound, 
     Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
 };
 use crate::integrate::Method;
@@ -185,10 +185,8 @@ impl Reproduction for Case {
          quadrature is converged."
     }
 
-    fn expects_failures(&self) -> bool {
-        // The 25 600-point Ch. 4 runs at full fidelity may break the energy bound; they are
-        // reported, not hidden.
-        true
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(runs, "the 25 600-point Ch. 4 runs at full fidelity may break the energy bound: the study measures where resolution fails, and reports each such run")
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

@@ -9,6 +9,7 @@ use restitution::harness::verdict::{fmt_band, fmt_num};
 use restitution::harness::{self, Cache, CaseResult, Fidelity, HarnessError, Job, Reproduction, RunConfig};
 use restitution::integrate::Method;
 use restitution::scene::{presets, SceneSpec};
+use rayon::prelude::*;
 use restitution::{report, reproductions};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -165,6 +166,10 @@ struct RunArgs {
     /// Run everything afresh and write nothing to the cache.
     #[arg(long)]
     no_cache: bool,
+    /// Exit non-zero when an entry deviates without a declared `known_deviation` or a run
+    /// fails beyond its case's bound (without it a verdict is a result, exit 0).
+    #[arg(long)]
+    check: bool,
 }
 
 #[derive(Args)]
@@ -291,10 +296,21 @@ fn run_cases(
     cache: &Cache,
     threads: Option<usize>,
 ) -> Res<Vec<Result<CaseResult, HarnessError>>> {
+    let plans: Vec<harness::Plan> = cases.iter().map(|(c, _)| harness::Plan::of(*c, cfg)).collect();
+    run_plans(cases, &plans, cache, threads)
+}
+
+/// [`run_cases`] on plans already built (one per case).
+fn run_plans(
+    cases: &[(&'static dyn Reproduction, ReferenceData)],
+    plans: &[harness::Plan],
+    cache: &Cache,
+    threads: Option<usize>,
+) -> Res<Vec<Result<CaseResult, HarnessError>>> {
     let pool = pool(threads)?;
     let mut out = Vec::new();
-    for (case, refdata) in cases {
-        let n = case.runs(cfg).len() as u64;
+    for ((case, refdata), plan) in cases.iter().zip(plans) {
+        let n = plan.specs.len() as u64;
         let bar = ProgressBar::new(n).with_style(
             ProgressStyle::with_template("{prefix} [{elapsed_precise}] {bar:30} {pos}/{len} runs  {msg}")
                 .expect("valid template"),
@@ -304,7 +320,7 @@ fn run_cases(
             bar.set_message(format!("{}{}", r.spec.label, if r.cached { " (cached)" } else { "" }));
             bar.inc(1);
         };
-        let res = pool.install(|| harness::execute(*case, refdata, cfg, cache, &progress));
+        let res = pool.install(|| harness::execute_plan(*case, refdata, plan, cache, &progress));
         bar.finish_and_clear();
         if let Ok(r) = &res {
             if let Err(e) = cache.store_case(r) {
@@ -327,14 +343,15 @@ fn print_table(r: &CaseResult) {
         r.wall_s,
         r.elapsed_s
     );
-    println!("  {:<22} {:<28} {:>12} {:>24}  verdict", "entry", "check", "value", "band");
+    println!("  {:<22} {:<28} {:>12} {:>10} {:>24}  verdict", "entry", "check", "value", "± se", "band");
     for e in &r.entries {
         let known = if e.known_deviation.is_some() { " (known deviation)" } else { "" };
         println!(
-            "  {:<22} {:<28} {:>12} {:>24}  {}{known}{}",
+            "  {:<22} {:<28} {:>12} {:>10} {:>24}  {}{known}{}",
             e.name,
             e.check,
             fmt_num(e.value),
+            fmt_num(e.se),
             fmt_band(e.band),
             e.verdict,
             if e.detail.is_empty() || e.verdict != harness::Verdict::NotRun {
@@ -527,8 +544,14 @@ fn dispatch(cmd: Command) -> Res<()> {
                     Ok(r) => {
                         print_table(r);
                         json.push(r.summary_json());
-                        if r.overall() == "deviates" || !r.failures.is_empty() {
-                            failures.push(format!("{}: {}", r.id, r.overall()));
+                        let undeclared: Vec<&str> = r
+                            .entries
+                            .iter()
+                            .filter(|e| e.verdict == harness::Verdict::Deviates && e.known_deviation.is_none())
+                            .map(|e| e.name.as_str())
+                            .collect();
+                        if a.check && !undeclared.is_empty() {
+                            failures.push(format!("{}: undeclared deviations: {}", r.id, undeclared.join(", ")));
                         }
                     }
                     Err(e) => {
@@ -542,9 +565,13 @@ fn dispatch(cmd: Command) -> Res<()> {
                 write_atomic(&p, &serde_json::to_string_pretty(&v)?)?;
             }
             if !failures.is_empty() {
-                return Err(
-                    format!("{} case(s) did not reproduce:\n  {}", failures.len(), failures.join("\n  ")).into()
-                );
+                return Err(format!(
+                    "{} case(s) could not be reduced{}:\n  {}",
+                    failures.len(),
+                    if a.check { " or deviate undeclared (--check)" } else { "" },
+                    failures.join("\n  ")
+                )
+                .into());
             }
         }
         Command::Report { fidelity, cache, out, threads } => {
@@ -553,27 +580,38 @@ fn dispatch(cmd: Command) -> Res<()> {
             let cache = Cache::at(&cache);
             // Quick report: a case whose full-fidelity runs are all in the cache (made with this
             // simulator) is reported at full fidelity; the summary's fidelity column says which.
+            // Each plan is built once and handed to every consumer.
+            let full = RunConfig::new(Fidelity::Full);
+            let quick = RunConfig::new(Fidelity::Quick);
+            let plans_at = |c: &RunConfig| -> Vec<harness::Plan> {
+                cases.par_iter().map(|(case, _)| harness::Plan::of(*case, c)).collect()
+            };
+            let (quick_plans, full_plans) = (plans_at(&quick), plans_at(&full));
             let mut results = Vec::new();
-            for case in &cases {
-                let full = RunConfig::new(Fidelity::Full);
-                let use_full = cfg.fidelity == Fidelity::Quick && harness::fully_cached(case.0, &full, &cache);
-                let c = if use_full { full } else { cfg };
-                results.extend(run_cases(std::slice::from_ref(case), &c, &cache, threads)?);
+            for (i, case) in cases.iter().enumerate() {
+                let use_full = cfg.fidelity == Fidelity::Quick && harness::fully_cached(case.0, &full_plans[i], &cache);
+                let plan = if use_full || cfg.fidelity == Fidelity::Full { &full_plans[i] } else { &quick_plans[i] };
+                results.extend(run_plans(std::slice::from_ref(case), std::slice::from_ref(plan), &cache, threads)?);
                 if use_full {
                     // The quick runs too, so that the budget section knows the quick tier's cost.
-                    run_cases(std::slice::from_ref(case), &cfg, &cache, threads)?;
+                    run_plans(std::slice::from_ref(case), std::slice::from_ref(&quick_plans[i]), &cache, threads)?;
                 }
             }
-            let list: Vec<&dyn harness::Reproduction> = cases.iter().map(|c| c.0).collect();
-            let full = RunConfig::new(Fidelity::Full);
-            let full_cached = harness::cached_costs(&list, &full, &cache);
+            fn with<'a>(
+                cases: &[(&'static dyn Reproduction, ReferenceData)],
+                plans: &'a [harness::Plan],
+            ) -> Vec<(&'static dyn Reproduction, &'a harness::Plan)> {
+                cases.iter().zip(plans).map(|(c, p)| (c.0, p)).collect()
+            }
+            let full_cached = harness::cached_costs(&with(&cases, &full_plans), &cache);
             let budget = report::Budget {
-                quick: harness::cached_costs(&list, &RunConfig::new(Fidelity::Quick), &cache),
-                full: list
+                quick: harness::cached_costs(&with(&cases, &quick_plans), &cache),
+                full: cases
                     .iter()
+                    .enumerate()
                     .zip(&full_cached)
-                    .map(|(case, f)| {
-                        if harness::same_at_both_fidelities(*case, full.seed) {
+                    .map(|((i, (case, _)), f)| {
+                        if harness::same_plans(&quick_plans[i], &full_plans[i]) {
                             report::FullCost::AsQuick
                         } else if f.missing == 0 {
                             report::FullCost::Measured(f.seconds)

@@ -11,7 +11,7 @@
 //! 1/6). Sample s of base seed b has scene seed 1000 b + s: the disk's and wall's lattices and
 //! roughness differ by sample, and the same samples are used at every angle.
 //!
-//! **Integrator (issue 9's economy, session 6).** Velocity Verlet at Δt = 10⁻³ R/c
+//! **Integrator (economy `ch4_velocity_verlet`, commit 06a89d8e).** Velocity Verlet at Δt = 10⁻³ R/c
 //! ([`METHOD`], [`DT`]) instead of Ch. 4.1's 4th-order symplectic Forest–Ruth at the same step:
 //! one force evaluation a step instead of three, ≈ 2.8× less CPU (`restitution bench`,
 //! random_1600_disk_wall: 9.1 against 25.8 ns a point-step). Over the quick tier's 108
@@ -69,10 +69,10 @@ pub fn samples(cfg: &RunConfig) -> u64 {
 /// Scene seed of sample `s` ([`super::lattice_seed`]).
 pub use super::lattice_seed as seed;
 
-/// The integrator of the plan's impacts: velocity Verlet (issue 9's economy, see the module doc).
+/// The integrator of the plan's impacts: velocity Verlet (economy `ch4_velocity_verlet`, see the module doc).
 pub const METHOD: Method = Method::VelocityVerlet;
 /// CPU seconds of one 1600 + 1600-point impact with [`METHOD`] at [`DT`] (the quick tier's
-/// 108 impacts, session 6: 46 s of summed run time); the cases' full-cost estimates use it.
+/// 108 impacts, commit 06a89d8e: 46 s of summed run time); the cases' full-cost estimates use it.
 pub const IMPACT_CPU_S: f64 = 0.43;
 /// The time step of the plan's impacts, R/c (the dissertation's, Ch. 4.1: "Δt ≃ 10⁻³ R/c").
 pub const DT: f64 = 1e-3;

@@ -1,4 +1,4 @@
-//! The economies the cases use or have measured (issue 9: "model no more than a scene needs").
+//! The economies the cases use or have measured: a scene is modelled no bigger than its bands need.
 //! REPORT.md prints this list; each entry names the measurement behind its figures.
 
 use crate::harness::economy::{Economy, EconomyStatus::*};
@@ -17,7 +17,7 @@ pub const ECONOMIES: &[Economy] = &[
                  fig4_05–07 unchanged (bands ±0.05 in e, ±0.1 in β0, ±0.03 in μ0). Single impacts differ by \
                  sd 0.043 in e and 0.17 in β: one impact is not converged in Δt by any method (wp_oblique)",
         evidence: "`restitution run fig4_05 fig4_06 fig4_07 --quick` before and after, runs paired by label \
-                   (session 6)",
+                   (commit 06a89d8e)",
         status: Adopted,
     },
     Economy {
@@ -31,8 +31,8 @@ pub const ECONOMIES: &[Economy] = &[
                  outside its band of 0.01 (Forest–Ruth: 0.002); at 2·10⁻³ μ0 also fell to 0.133, outside \
                  [0.15, 0.21] (quick's 6 samples: the fit moves by ≈ 0.02 under any change of step)",
         evidence: "`restitution run fig4_05 fig4_06 fig4_07 --quick` with `shared::ch4::DT` = 3·10⁻³, 2·10⁻³ \
-                   (session 6); 12-seed pairs at cot γ = 4, 2: `CH4_SCAN_SAMPLES=1 cargo run --release --example \
-                   ch4_speed_scan -- 0.1 12 0.25,0.5 3e-3 vv`",
+                   (commit 06a89d8e); 12-seed pairs at cot γ = 4, 2: `CH4_SCAN_SAMPLES=1 cargo run --release \
+                   --example ch4_speed_scan -- 0.1 12 0.25,0.5 3e-3 vv`",
         status: Rejected,
     },
     Economy {
@@ -48,7 +48,7 @@ pub const ECONOMIES: &[Economy] = &[
                  methods at t = 105.2 R/c, disk point 63 through the same wall spring",
         evidence: "`restitution run fig5_05 --quick` before and after, runs paired by label; `restitution scene` \
                    on `cargo run --release --example ch5_scene -- 71.57 0.01 800 4000 0.01 0.03 1000` with \
-                   each integrator (session 6)",
+                   each integrator (commit edff248b)",
         status: Adopted,
     },
     Economy {
@@ -60,17 +60,19 @@ pub const ECONOMIES: &[Economy] = &[
              (`presets::stiffened`)",
         saves: "≈ 6.4× CPU: the 103 paired soft-wall impacts took 119 s against 758 s of summed run time (0.1 c); \
                 57 s against 377 s for 32 impacts at 0.01 c",
-        change: "paired by label over `restitution run fig5_02 --full --samples 20`'s first 201 runs (session 8): \
-                 soft wall at 0.1 c, Δe = −0.0008 ± 0.0027, Δμ = +0.0007 ± 0.0019 (n = 103, per-pair sd 0.027 \
-                 against a lattice-to-lattice sd of 0.10); fixed v_n Δe = −0.002 ± 0.004 (n = 33); 400 + 2000 \
-                 points +0.003 ± 0.003 (n = 32); 0.01 c −0.0001 ± 0.0000 (n = 32); largest energy error \
-                 1.4·10⁻³ against 1.3·10⁻⁴; the one failed run (400 + 2000, Ψ₁ = 0.5, sample 5) fails at both \
-                 steps. Not for the hard wall (k_a^(w) = 10 k_a^(d), ×24.3, ω Δt ≈ 0.5): 15 probe impacts at \
-                 Ψ₁ = 1 … 8 gave e equal to 4 digits, but fig5_05's full tier at 10⁻³ R/c had 59 of 1200 impacts \
-                 stop with an energy error above 1 %, 40 of them at Ψ₁ ≤ 1, so fig5_05 keeps 10⁻³/√24.3 R/c",
+        change: "paired by label over `restitution run fig5_02 --full --samples 20`'s first 201 runs \
+                 (commit 4c437e73): soft wall at 0.1 c, Δe = −0.0008 ± 0.0027, Δμ = +0.0007 ± 0.0019 (n = 103, \
+                 per-pair sd 0.027 against a lattice-to-lattice sd of 0.10); fixed v_n Δe = −0.002 ± 0.004 \
+                 (n = 33); 400 + 2000 points +0.003 ± 0.003 (n = 32); 0.01 c −0.0001 ± 0.0000 (n = 32); \
+                 largest energy error 1.4·10⁻³ against 1.3·10⁻⁴; the one failed run (400 + 2000, Ψ₁ = 0.5, \
+                 sample 5) fails at both steps. Not for the hard wall (k_a^(w) = 10 k_a^(d), ×24.3, ω Δt ≈ 0.5): \
+                 15 probe impacts at Ψ₁ = 1 … 8 gave e equal to 4 digits, but fig5_05's full tier at 10⁻³ R/c had \
+                 59 of 1200 impacts stop with an energy error above 1 %, 40 of them at Ψ₁ ≤ 1, so fig5_05 keeps \
+                 10⁻³/√24.3 R/c",
         evidence: "`restitution run fig5_02 --full --samples 20` at each step, runs paired by label; \
                    `CH5_PROBE_WALL=10 CH5_PROBE_DT=… cargo run --release --example ch5_stiffness_probe -- 24.3 3 \
-                   facing 1 3 4.5 6 8` at 2.03·10⁻⁴ and 10⁻³; `restitution run fig5_05 --full` at 10⁻³ (session 8)",
+                   facing 1 3 4.5 6 8` at 2.03·10⁻⁴ and 10⁻³; `restitution run fig5_05 --full` at 10⁻³ \
+                   (commits 4c437e73, 9bad7907)",
         status: Adopted,
     },
     Economy {
@@ -91,7 +93,7 @@ pub const ECONOMIES: &[Economy] = &[
         evidence:
             "`restitution run fig4_05 fig4_06 fig4_07 --quick` with `shared::ch4::METHOD` = `Respa { inner: 3 }`, \
                    `DT` = 3·10⁻³, runs paired by label with the committed cache; `cargo run --release --example \
-                   ch4_speed_scan -- 0.1 12 0.4,2 <dt> <vv|respa3>` timed with /usr/bin/time (session 8); the \
+                   ch4_speed_scan -- 0.1 12 0.4,2 <dt> <vv|respa3>` timed with /usr/bin/time (commit 94dc8a01); the \
                    integrator's tests in tests/integrators.rs (`respa_*`)",
         status: Rejected,
     },
@@ -152,7 +154,7 @@ pub const ECONOMIES: &[Economy] = &[
                  (relative) of the dissertation's RK4 at 1.6·10⁻³ √(m/κ) (entry `dt_sensitivity`, band 10⁻³); energy \
                  error 3·10⁻⁸ (band 10⁻⁶). At full 2 of 241 runs (R = 80 d0, 0.2c, where the disk deforms \
                  plastically) exceed the energy band (1.9·10⁻⁵, 1.2·10⁻⁶): a known deviation of this economy",
-        evidence: "`restitution run fig2_05 --quick` before and after; `--full` (1531 s of run time, session 6)",
+        evidence: "`restitution run fig2_05 --quick` before and after; `--full` (1531 s of run time, commit 2adb58da)",
         status: Adopted,
     },
     Economy {
@@ -199,7 +201,7 @@ pub const ECONOMIES: &[Economy] = &[
         change: "not run: a cut inside the reachable region would remove waves that return to the contact before \
                  it ends",
         evidence: "`t_contact` of the committed full runs (results/pool/ch4/full, results/pool/ch5/full \
-                   `stiff_*`, results/fig5_05/full; session 9); the springs of `scene::presets::oblique_ch4` and \
+                   `stiff_*`, results/fig5_05/full; commit 53a0ba7b); the springs of `scene::presets::oblique_ch4` and \
                    `oblique_ch5`",
         status: Measured,
     },
@@ -221,7 +223,7 @@ pub const ECONOMIES: &[Economy] = &[
                  every integrator; after separation the disk flies freely. Not measured numerically (the Ch. 5 \
                  runs were only ever made this way)",
         evidence: "the doc of `scene::presets::oblique_ch5`; observables `t_start`, `t_end`, `steps` of \
-                   results/pool/ch4/full and results/pool/ch5/full (session 9)",
+                   results/pool/ch4/full and results/pool/ch5/full (commit 53a0ba7b)",
         status: Adopted,
     },
     Economy {
@@ -237,7 +239,7 @@ pub const ECONOMIES: &[Economy] = &[
                  flat frictionless wall β ≈ −1 (−1.11 … −1.01) and e = 0.517 ± 0.023 at every angle, since nothing \
                  couples the tangential motion to the normal one. The wall's rough surface carries the friction of \
                  Figs 4.6–4.7, and the rigid wall gives the lower e (a stiffer contact; cause not separated)",
-        evidence: "`cargo run --release --example ch4_rigid_wall -- 6 0.2,0.5,2` (session 9)",
+        evidence: "`cargo run --release --example ch4_rigid_wall -- 6 0.2,0.5,2` (commit 53a0ba7b)",
         status: Rejected,
     },
     Economy {
@@ -250,8 +252,8 @@ pub const ECONOMIES: &[Economy] = &[
                 impact)",
         change: "every mean e the entries read has se ≤ 0.07 (SE_MAX) except Ψ₁ = 5's 0.072, which no entry reads \
                  alone; with 100 samples everywhere `e_max` was pending (se 0.138 at Ψ₁ = 10)",
-        evidence: "`restitution run fig5_05 --full` (session 9); the sd of session 8's 100-sample run, quoted in \
-                   `full_samples`' doc",
+        evidence: "`restitution run fig5_05 --full` (commit ad95416e); the sd of the 100-sample run of commit \
+                   9bad7907, quoted in `full_samples`' doc",
         status: Adopted,
     },
 ];

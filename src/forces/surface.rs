@@ -151,7 +151,7 @@ pub struct SurfaceContact {
 #[serde(rename_all = "snake_case")]
 pub enum FoldRule {
     /// Eq 1.15 as printed: the nearest spring decides, and its inner side is a
-    /// [`Fault::Penetration`]. Every scene before session 7 runs with this rule.
+    /// [`Fault::Penetration`]. Every scene before commit 3737bce8 (which added `FoldRule`) runs with this rule.
     #[default]
     Nearest,
     /// For chains that fold: the inner side of the nearest spring is a penetration only if

@@ -56,7 +56,12 @@ pub struct RunRecord {
 #[derive(Clone, Debug)]
 pub struct Cache {
     root: Option<PathBuf>,
+    /// Never run a job nor write a file: a miss is a failed run (the full-tier tests).
+    read_only: bool,
 }
+
+/// The error a read-only cache gives a run it does not hold.
+pub const NOT_CACHED: &str = "not in the cache (read-only cache: nothing is run)";
 
 /// FNV-1a 64 of `parts`, separated by NUL bytes, as 16 hex digits.
 pub fn fnv_hex(parts: &[&[u8]]) -> String {
@@ -94,12 +99,24 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), HarnessError> {
 impl Cache {
     /// No cache: every run is computed, nothing is written (the tests).
     pub fn none() -> Self {
-        Self { root: None }
+        Self { root: None, read_only: false }
     }
 
     /// A cache rooted at `root`.
     pub fn at(root: impl Into<PathBuf>) -> Self {
-        Self { root: Some(root.into()) }
+        Self { root: Some(root.into()), read_only: false }
+    }
+
+    /// A cache rooted at `root` that only reads: a run it does not hold comes back as the
+    /// error [`NOT_CACHED`] and nothing is run or written.
+    pub fn read_only(root: impl Into<PathBuf>) -> Self {
+        Self { root: Some(root.into()), read_only: true }
+    }
+
+    /// The labels of `specs` not in the cache under namespace `ns` (all of them without a root).
+    pub fn missing(&self, ns: &str, cfg: &RunConfig, specs: &[RunSpec]) -> Vec<String> {
+        use rayon::prelude::*;
+        specs.par_iter().filter(|s| self.lookup(ns, cfg, s).is_none()).map(|s| s.label.clone()).collect()
     }
 
     /// The root, if any.
@@ -146,6 +163,9 @@ impl Cache {
                 (None, None) => Err("cached run holds neither observables nor an error".into()),
             };
             return RunResult { spec, result, arrays: rec.arrays, wall_s: rec.wall_s, cached: true };
+        }
+        if self.read_only {
+            return RunResult { spec, result: Err(NOT_CACHED.into()), arrays: Arrays::new(), wall_s: 0.0, cached: false };
         }
         let start = Instant::now();
         let (result, arrays) = match spec.job.run() {

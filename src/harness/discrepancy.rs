@@ -43,18 +43,18 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   wave speeds are ≈ c (shear ≈ 0.6 c), so Ch. 4's grazing impacts (v_t up to 0.6 c) approach the \
                   shear speed, and Ch. 5's soft wall (k_a/100) has a sound speed ≈ 0.1 c, the impact speed: its \
                   0.1 c impacts blow up by penetration (fig5_02, soft_runs_completing). The dissertation's E would \
-                  make every scene ≈ 6–7× slower relative to its material. Tested in session 5 by running Ch. 4's \
-                  scene at lower normal speeds (examples/ch4_speed_scan, 12 samples): the e plateau is 0.69 at \
+                  make every scene ≈ 6–7× slower relative to its material. Tested in commit 74fcfb65 by running \
+                  Ch. 4's scene at lower normal speeds (examples/ch4_speed_scan, 12 samples): the e plateau is 0.69 at \
                   0.1 c, 0.81 at 0.07 c (the text's 0.8), 0.90 at 0.05 c, but β on 2.5 ≤ cot γ ≤ 6.7 only rises \
                   from ≈ −0.1 to ≈ 0.1 (the text's β0 = 0.56): a speed factor ≈ 1.4 explains e, not β. Tested in \
-                  session 7 on Ch. 5's soft wall (examples/ch5_stiffness_probe, 4 lattices per angle, velocity \
+                  commit 3737bce8 on Ch. 5's soft wall (examples/ch5_stiffness_probe, 4 lattices per angle, velocity \
                   Verlet at 10⁻³/√F R/c): with every spring constant ×F = 24.3 (E → 9.5·10³, the text's number) and \
                   the contact's FoldRule::Facing, every impact completes and mean e over Ψ₁ = 0.5, 1, 2, 3, 4.5, 6, \
                   8 is 0.66, 0.68, 0.80, 0.95, 1.01, 1.00, 0.99 (single impacts up to 1.24), μ is 0.17, 0.24, \
                   0.40, 0.34, 0.33, 0.33, 0.33: e rising to about 1 near Ψ₁ = 4.5–6 and a μ peak at small Ψ₁, as in \
                   Figs 5.2 and 5.4 (4-lattice noise: the full sweep's mean e stays below 1, below). At F = 1 the same scene sinks the disk 1.4–1.8 R into the 2 R wall (e ≈ 0.24, \
-                  contact ≈ 140 R/c). Session 8 scanned F on both chapters (2 lattices per point): Ch. 5's e at \
-                  Ψ₁ = 0.5 and 4.5 is 0.28/0.21 at F = 2 (the disk sinks through the wall), 0.35/0.80 at F = 4, \
+                  contact ≈ 140 R/c). Commit 4c437e73 scanned F on both chapters (2 lattices per point): Ch. 5's e \
+                  at Ψ₁ = 0.5 and 4.5 is 0.28/0.21 at F = 2 (the disk sinks through the wall), 0.35/0.80 at F = 4, \
                   0.47/0.87 at F = 8, 0.66/1.03 at F = 24.3; Ch. 4's scene at F = 24.3 (12 lattices, \
                   examples/ch4_speed_scan … 24.3) gives e = 0.93, 0.91, 0.89, 0.88, 0.96, 0.95 at cot γ = 10, \
                   6.7, 4, 2.5, 1, 0.4 (the text's plateau is 0.8; ours at F = 1 is 0.70) and β ≈ −0.7 at \

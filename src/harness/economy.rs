@@ -1,6 +1,6 @@
 //! Economies: where a case models less than the dissertation's full model (a cheaper
 //! integrator or step, a smaller wall, a static solve instead of damped dynamics) and what that
-//! was measured to cost in the answer (issue 9, "model no more than a scene needs").
+//! was measured to cost in the answer (a scene is modelled no bigger than its bands need).
 //!
 //! Like [`super::discrepancy`], the records are `const` so that they sit in one list beside
 //! the code that uses them (`reproductions::ECONOMIES`); REPORT.md prints them as a table.

@@ -11,11 +11,13 @@
 //!   identical whatever the thread count), one [`cache`] file per run, so an interrupted
 //!   sweep resumes where it stopped;
 //! * [`reference`] loads and strictly validates the reference data, [`predicate`] is the
-//!   small language of qualitative claims, [`verdict`] turns an outcome and its reference
-//!   into `reproduced` / `deviates` / `not-run` per entry;
+//!   small language of qualitative claims, [`verdict`] turns an outcome, its bootstrap
+//!   replicates ([`bootstrap`]) and its reference into `reproduced` / `inconclusive` /
+//!   `deviates` / `not-run` per entry;
 //! * [`discrepancy`] lists where the dissertation's numbers do not fit together and how
 //!   we read them; the report prints them.
 
+pub mod bootstrap;
 pub mod cache;
 pub mod discrepancy;
 pub mod economy;
@@ -56,7 +58,7 @@ pub const SIM_HASH: &str = env!("RESTITUTION_SIM_HASH");
 pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
     (
         "37f86177bcf47e63",
-        "session 7: forces::surface::FoldRule added (default `nearest` = Eq 1.15 as before, \
+        "3737bce8 (2026-12-13): forces::surface::FoldRule added (default `nearest` = Eq 1.15 as before, \
      left out of the scene JSON); the nearest-spring classification moved into \
      SurfaceContact::pair_with with the same operations. Checked by the property test \
      facing_equals_nearest_where_nearest_holds and by `restitution verify-cache` over every \
@@ -64,31 +66,31 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
     ),
     (
         "a4ea7282d67798ca",
-        "session 7's last simulator before its review: the review (46bfba8e) edited only the unit-test \
-     module of src/forces/surface.rs (hash 201c09f416d8126b), and session 8's build.rs leaves \
+        "the simulator of 3737bce8 before the review commit 46bfba8e: that review edited only the unit-test \
+     module of src/forces/surface.rs (hash 201c09f416d8126b), and build.rs since then leaves \
      unit-test modules out of the hash; no other line under the hashed files changed \
      (`git diff 32121bbf -- src/` outside `mod tests`). Checked by `restitution verify-cache`.",
     ),
     (
         "201c09f416d8126b",
-        "session 7's review commit (46bfba8e): the hash with its unit-test edits in \
+        "the review commit 46bfba8e (2026-12-13): the hash with its unit-test edits in \
      src/forces/surface.rs; the same non-test code as a4ea7282d67798ca.",
     ),
     (
         "2a9ab3ba47c146ea",
-        "session 8, before r-RESPA: integrate::Method::Respa and the Dynamics slow/fast split \
+        "before r-RESPA (9bad7907, 2026-12-14): integrate::Method::Respa and the Dynamics slow/fast split \
      were added (a new variant and default trait methods; velocity Verlet, Forest–Ruth, PEFRL \
      and RK4 step as before); forces::Model's acceleration scaling moved into a helper with \
      the same operations. Checked by `restitution verify-cache`.",
     ),
     (
         "d0df7cb5fffb46d3",
-        "session 8, r-RESPA before its input check: SceneSpec::validate now rejects \
+        "r-RESPA before its input check (94dc8a01): SceneSpec::validate now rejects \
      `integrator.respa.inner` = 0; no valid scene runs differently.",
     ),
     (
         "1b2cf6be7c59f99a",
-        "session 8's review: forces::Model::accumulate and the r-RESPA fast forces share one \
+        "the review commit 7af308db (2026-12-14): forces::Model::accumulate and the r-RESPA fast forces share one \
      helper for the walls and contacts, with the same additions in the same order. Checked by \
      `restitution verify-cache`.",
     ),
@@ -257,6 +259,10 @@ pub struct Outcome {
     /// entry may be `not-run` in a test. Keys are the quantity of a band entry, or the entry's
     /// own name for a predicate claim.
     pub pending: BTreeMap<String, String>,
+    /// Quantities that take discrete values (an argmax over a grid): their verdict interval is
+    /// the central 95 % of the bootstrap distribution, not value ± 2 se.
+    #[serde(default)]
+    pub discrete: std::collections::BTreeSet<String>,
 }
 
 /// How the report draws a case.
@@ -346,11 +352,19 @@ pub trait Reproduction: Sync {
     fn pool(&self) -> Option<&'static str> {
         None
     }
-    /// Whether failed runs are part of the answer (a stability study steps beyond each
-    /// method's limit on purpose): the reduction then judges them, and they are not listed
-    /// as failures of the case. Default `false`: a failed run is a problem.
-    fn expects_failures(&self) -> bool {
-        false
+    /// How many runs may fail, and why ([`FailureBound`]); the harness checks it as the entry
+    /// [`FAILED_RUNS`] of every case (a reference entry of that name, with source `harness`,
+    /// overrides the bound). Default: none may fail.
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        let _ = runs;
+        FailureBound::none()
+    }
+    /// The run coordinate that numbers the case's independent samples (lattice, orientation or
+    /// thermal seed), resampled jointly across every x by the bootstrap ([`bootstrap`]).
+    /// Default `sample`; a case whose runs lack the coordinate (or have one value of it) is
+    /// deterministic: its entries have se 0, stated.
+    fn resample_unit(&self) -> Option<&'static str> {
+        Some("sample")
     }
     /// Estimated run time of the full tier, s (summed per-run wall times on one thread, as
     /// [`CaseResult::wall_s`] counts them), for cases whose full runs are too long to keep in
@@ -361,10 +375,61 @@ pub trait Reproduction: Sync {
     }
 }
 
+/// The name of the harness's failed-run entry, present in every case.
+pub const FAILED_RUNS: &str = "failed_runs";
+
+/// How many of a case's runs may fail, and why.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FailureBound {
+    /// Most failed runs accepted.
+    pub max: usize,
+    /// Why.
+    pub why: String,
+}
+
+impl FailureBound {
+    /// None may fail: a failed run is a fault of the simulator or of the scene.
+    pub fn none() -> Self {
+        Self {
+            max: 0,
+            why: "a failed run (a blow-up, a penetration, an energy error over its bound) is a fault of the \
+                  model or the scene; the text reports none"
+                .into(),
+        }
+    }
+
+    /// All `runs` may fail, because `why` (a study that steps beyond each method's limit).
+    pub fn all(runs: usize, why: &str) -> Self {
+        Self { max: runs, why: why.into() }
+    }
+}
+
+/// A case's run plan at one configuration, built once and handed to every consumer (the cache
+/// lookup, the budget, the executor, the progress bar).
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// The configuration.
+    pub cfg: RunConfig,
+    /// The runs, in the case's order.
+    pub specs: Vec<RunSpec>,
+}
+
+impl Plan {
+    /// `case`'s runs at `cfg`.
+    pub fn of(case: &dyn Reproduction, cfg: &RunConfig) -> Self {
+        Self { cfg: *cfg, specs: case.runs(cfg) }
+    }
+}
+
 /// Whether the case's runs are the same at both fidelities (quick = full).
 pub fn same_at_both_fidelities(case: &dyn Reproduction, seed: u64) -> bool {
     let at = |f| case.runs(&RunConfig { seed, ..RunConfig::new(f) });
     at(Fidelity::Quick) == at(Fidelity::Full)
+}
+
+/// Whether two plans of one case (its quick and full ones) list the same runs.
+pub fn same_plans(a: &Plan, b: &Plan) -> bool {
+    a.specs == b.specs
 }
 
 /// The cache namespace of a case's runs: `pool/<pool>` for a pooled case, else its id.
@@ -377,7 +442,7 @@ pub fn run_namespace(case: &dyn Reproduction) -> String {
 
 /// Normalises an id: `fig4.6`, `fig4_6`, `Fig4_06` all give `fig4_06`; `None` if it does
 /// not look like `fig<chapter>.<number>`. Cases that are not figures of the dissertation
-/// (the work–precision and stability studies of issue 9) have ids of the form
+/// (the work–precision and stability studies) have ids of the form
 /// `<prefix>_<name>` in lower-case letters, digits and underscores, starting with a letter
 /// (`wp_model_a`, `stability_dt`); they are returned lower-cased.
 pub fn normalize_id(id: &str) -> Option<String> {
@@ -410,8 +475,11 @@ pub struct CaseResult {
     pub series: Vec<Series>,
     /// The full outcome (curves, notes, plot spec).
     pub outcome: Outcome,
-    /// Runs that failed: label and reason.
+    /// Runs that failed: label and reason (every one, also where failures are expected).
     pub failures: Vec<(String, String)>,
+    /// How many may fail and why.
+    #[serde(default = "FailureBound::none")]
+    pub failure_bound: FailureBound,
     /// Sum of the runs' own wall times (each on one thread), s: the cost of the case.
     pub wall_s: f64,
     /// Wall time of this execution (cached runs cost nothing), s.
@@ -425,34 +493,56 @@ pub struct CaseResult {
 }
 
 impl CaseResult {
-    /// The case's overall verdict: `deviates` if any entry deviates without being a known
-    /// deviation; `reproduced` if every entry is reproduced; otherwise
-    /// `partly reproduced (k/n); known deviations: …; not run: …`, naming the entries that
-    /// are known deviations and those not run (pending).
+    /// How many entries read `v`, and how many of those are declared known deviations.
+    pub fn count(&self, v: Verdict) -> (usize, usize) {
+        let of: Vec<&EntryResult> = self.entries.iter().filter(|e| e.verdict == v).collect();
+        (of.len(), of.iter().filter(|e| e.known_deviation.is_some()).count())
+    }
+
+    /// The case's overall verdict, counting all verdicts: `reproduced` when every entry is;
+    /// `deviates` when an undeclared entry deviates, or when none is reproduced and one
+    /// deviates; `inconclusive` when every entry is; otherwise `partly reproduced`. Then the
+    /// counts: `partly reproduced: 7 reproduced, 2 inconclusive, 3 deviate (declared)`.
     pub fn overall(&self) -> String {
-        let unknown_dev = self.entries.iter().any(|e| e.verdict == Verdict::Deviates && e.known_deviation.is_none());
-        let known_dev = self.entries.iter().any(|e| e.verdict == Verdict::Deviates && e.known_deviation.is_some());
-        let not_run = self.entries.iter().any(|e| e.verdict == Verdict::NotRun);
-        if unknown_dev {
-            "deviates".into()
-        } else if !not_run && !known_dev {
-            "reproduced".into()
+        let (ok, _) = self.count(Verdict::Reproduced);
+        let (inc, inc_declared) = self.count(Verdict::Inconclusive);
+        let (dev, dev_declared) = self.count(Verdict::Deviates);
+        let (not_run, _) = self.count(Verdict::NotRun);
+        let n = self.entries.len();
+        let label = if ok == n {
+            "reproduced"
+        } else if dev > dev_declared || (ok == 0 && dev > 0) {
+            "deviates"
+        } else if inc == n {
+            "inconclusive"
         } else {
-            // Say which claims miss or are pending: a case whose headline numbers deviate must not
-            // read as reproduced, nor one with pending entries as merely "not run".
-            let names = |v: Verdict| -> Vec<&str> {
-                self.entries.iter().filter(|e| e.verdict == v).map(|e| e.name.as_str()).collect()
-            };
-            let ok = names(Verdict::Reproduced).len();
-            let mut s = format!("partly reproduced ({ok}/{})", self.entries.len());
-            if known_dev {
-                s += &format!("; known deviations: {}", names(Verdict::Deviates).join(", "));
-            }
-            if not_run {
-                s += &format!("; not run: {}", names(Verdict::NotRun).join(", "));
-            }
-            s
+            "partly reproduced"
+        };
+        let mut parts = vec![format!("{ok} reproduced")];
+        if inc > 0 {
+            parts.push(if inc_declared > 0 {
+                format!("{inc} inconclusive ({inc_declared} declared deviations)")
+            } else {
+                format!("{inc} inconclusive")
+            });
         }
+        if dev > 0 {
+            let undeclared = dev - dev_declared;
+            parts.push(match (dev_declared, undeclared) {
+                (_, 0) => format!("{dev} deviate (declared)"),
+                (0, _) => format!("{dev} deviate (undeclared)"),
+                (d, u) => format!("{dev} deviate ({d} declared, {u} undeclared)"),
+            });
+        }
+        if not_run > 0 {
+            parts.push(format!("{not_run} not run"));
+        }
+        format!("{label}: {}", parts.join(", "))
+    }
+
+    /// The overall label alone (`reproduced`, `partly reproduced`, `inconclusive`, `deviates`).
+    pub fn label(&self) -> String {
+        self.overall().split(':').next().unwrap_or_default().to_string()
     }
 
     /// The `--json` shape: `{"id", "fidelity", "entries": [{"name", "value", "band", "verdict"}],
@@ -461,13 +551,16 @@ impl CaseResult {
         serde_json::json!({
             "id": self.id,
             "fidelity": self.fidelity,
+            "overall": self.overall(),
             "entries": self.entries.iter().map(|e| serde_json::json!({
-                "name": e.name, "value": e.value, "band": e.band, "verdict": e.verdict,
-                "known_deviation": e.known_deviation, "detail": e.detail,
+                "name": e.name, "value": e.value, "se": e.se, "se_from": e.se_from, "interval": e.interval,
+                "band": e.band, "verdict": e.verdict, "known_deviation": e.known_deviation,
+                "samples_to_resolve": e.samples_to_resolve, "detail": e.detail,
             })).collect::<Vec<_>>(),
             "fits": self.fits,
             "series": self.series,
             "failures": self.failures,
+            "failure_bound": self.failure_bound,
             "wall_s": self.wall_s,
         })
     }
@@ -475,9 +568,8 @@ impl CaseResult {
 
 /// Whether every run of `case` at `cfg` is in `cache` with a matching key (made by this
 /// simulator from the same job): executing it then costs only the reduction.
-pub fn fully_cached(case: &dyn Reproduction, cfg: &RunConfig, cache: &Cache) -> bool {
-    let ns = run_namespace(case);
-    cache.root().is_some() && case.runs(cfg).iter().all(|spec| cache.lookup(&ns, cfg, spec).is_some())
+pub fn fully_cached(case: &dyn Reproduction, plan: &Plan, cache: &Cache) -> bool {
+    cache.root().is_some() && cache.missing(&run_namespace(case), &plan.cfg, &plan.specs).is_empty()
 }
 
 /// The cached run time of one case at one fidelity (see [`cached_costs`]).
@@ -497,15 +589,15 @@ pub struct CachedCost {
 /// What the cached runs of `cases` cost at `cfg`: per case, the summed per-run wall times.
 /// A pooled run is counted once, for the first case (in the order given) that uses it, so the
 /// costs add up to the tier's total.
-pub fn cached_costs(cases: &[&dyn Reproduction], cfg: &RunConfig, cache: &Cache) -> Vec<CachedCost> {
+pub fn cached_costs(cases: &[(&dyn Reproduction, &Plan)], cache: &Cache) -> Vec<CachedCost> {
     let mut seen = std::collections::BTreeSet::new();
     cases
         .iter()
-        .map(|case| {
+        .map(|(case, plan)| {
             let ns = run_namespace(*case);
-            let specs = case.runs(cfg);
+            let (cfg, specs) = (&plan.cfg, &plan.specs);
             let (mut seconds, mut missing) = (0.0, 0);
-            for spec in &specs {
+            for spec in specs {
                 match cache.lookup(&ns, cfg, spec) {
                     Some(rec) => {
                         if seen.insert((ns.clone(), spec.label.clone())) {
@@ -521,8 +613,8 @@ pub fn cached_costs(cases: &[&dyn Reproduction], cfg: &RunConfig, cache: &Cache)
 }
 
 /// Runs a case: its runs in parallel through `cache` (on the current rayon pool), then
-/// the reduction, then the comparison with `reference`. `progress` is called once per
-/// finished run (from worker threads).
+/// the reduction, its bootstrap replicates, then the comparison with `reference`. `progress`
+/// is called once per finished run (from worker threads).
 ///
 /// A failed run does not stop the others; the reduction sees it as an error.
 pub fn execute(
@@ -532,10 +624,21 @@ pub fn execute(
     cache: &Cache,
     progress: &(dyn Fn(&RunResult) + Sync),
 ) -> Result<CaseResult, HarnessError> {
+    execute_plan(case, reference, &Plan::of(case, cfg), cache, progress)
+}
+
+/// [`execute`] on a plan already built ([`Plan::of`]).
+pub fn execute_plan(
+    case: &dyn Reproduction,
+    reference: &ReferenceData,
+    plan: &Plan,
+    cache: &Cache,
+    progress: &(dyn Fn(&RunResult) + Sync),
+) -> Result<CaseResult, HarnessError> {
     let start = Instant::now();
-    let specs = case.runs(cfg);
+    let cfg = &plan.cfg;
     let mut seen = std::collections::BTreeSet::new();
-    for s in &specs {
+    for s in &plan.specs {
         if !seen.insert(s.label.as_str()) {
             return Err(HarnessError::Reduce {
                 id: case.id().into(),
@@ -545,7 +648,9 @@ pub fn execute(
     }
     let ns = run_namespace(case);
     let shared = case.pool().is_some();
-    let results: Vec<RunResult> = specs
+    let results: Vec<RunResult> = plan
+        .specs
+        .clone()
         .into_par_iter()
         .map(|spec| {
             let r = if shared { cache.run_shared(&ns, cfg, spec) } else { cache.run(&ns, cfg, spec) };
@@ -553,12 +658,41 @@ pub fn execute(
             r
         })
         .collect();
-    let outcome = case.reduce(cfg, &results)?;
-    let mut entries = verdict::evaluate(reference, &outcome);
+    let failures: Vec<(String, String)> =
+        results.iter().filter_map(|r| r.result.as_ref().err().map(|e| (r.spec.label.clone(), e.clone()))).collect();
+    let with_failures = |mut o: Outcome| {
+        o.values.insert(FAILED_RUNS.into(), results.iter().filter(|r| r.result.is_err()).count() as f64);
+        o
+    };
+    let outcome = with_failures(case.reduce(cfg, &results)?);
+    // The bootstrap over the case's independent unit (module `bootstrap`).
+    let unit = case.resample_unit();
+    let resampler = unit.map(|u| bootstrap::Resampler::new(&results, u));
+    let replicates: Vec<Option<Outcome>> = match &resampler {
+        Some(rs) if rs.units() >= 2 => {
+            let seed = bootstrap::seed_of(case.id()) ^ cfg.seed;
+            (0..bootstrap::REPLICATES)
+                .into_par_iter()
+                .map(|b| case.reduce(cfg, &rs.replicate(seed, b)).ok())
+                .collect()
+        }
+        _ => Vec::new(),
+    };
+    let reps = resampler.as_ref().filter(|_| !replicates.is_empty()).map(|rs| verdict::Replicates {
+        outcomes: &replicates,
+        unit: unit.unwrap_or_default(),
+        units: rs.units(),
+    });
+    let failure_bound = case.failure_bound(results.len());
+    let reference = with_failure_entry(reference, &failure_bound);
+    let mut entries = verdict::evaluate(&reference, &outcome, reps.as_ref());
     for e in &mut entries {
         let at = reference.entries.get(&e.name).and_then(|r| r.known_deviation_at);
         if at.is_some_and(|f| f != cfg.fidelity) {
             e.known_deviation = None;
+        }
+        if cfg.fidelity != Fidelity::Quick {
+            e.quick_inconclusive = None;
         }
     }
     Ok(CaseResult {
@@ -568,11 +702,8 @@ pub fn execute(
         entries,
         fits: outcome.fits.clone(),
         series: outcome.series.clone(),
-        failures: if case.expects_failures() {
-            Vec::new()
-        } else {
-            results.iter().filter_map(|r| r.result.as_ref().err().map(|e| (r.spec.label.clone(), e.clone()))).collect()
-        },
+        failures,
+        failure_bound,
         wall_s: results.iter().map(|r| r.wall_s).sum(),
         elapsed_s: start.elapsed().as_secs_f64(),
         cached_runs: results.iter().filter(|r| r.cached).count(),
@@ -580,6 +711,32 @@ pub fn execute(
         sim_hash: SIM_HASH.into(),
         outcome,
     })
+}
+
+/// `reference` with the harness's failed-run entry ([`FAILED_RUNS`]) added from `bound`,
+/// unless the reference gives one of its own.
+fn with_failure_entry(reference: &ReferenceData, bound: &FailureBound) -> ReferenceData {
+    let mut r = reference.clone();
+    r.entries.entry(FAILED_RUNS.into()).or_insert_with(|| Entry {
+        claim: None,
+        quantity: Some(FAILED_RUNS.into()),
+        value: Some(0.0),
+        band: Some([0.0, bound.max as f64]),
+        predicate: None,
+        series: None,
+        source: Source {
+            chapter: "harness".into(),
+            locator: "failed runs".into(),
+            quote: "how many of the case's runs may fail".into(),
+        },
+        uncertainty: None,
+        why: bound.why.clone(),
+        known_deviation: None,
+        known_deviation_at: None,
+        quick_inconclusive: None,
+        estimate: Some("the harness's bound, not a number of the text".into()),
+    });
+    r
 }
 
 #[cfg(test)]

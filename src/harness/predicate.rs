@@ -6,8 +6,8 @@
 //!
 //! | predicate | statistic | holds if |
 //! |---|---|---|
-//! | `all_below(x)` | largest mean | < x |
-//! | `all_above(x)` | smallest mean | > x |
+//! | `all_below(x)` | largest mean | ≤ x |
+//! | `all_above(x)` | smallest mean | ≥ x |
 //! | `all_within(lo, hi)` | the mean farthest from the band's centre | in [lo, hi] |
 //! | `monotone_decreasing` / `monotone_decreasing(tol)` | largest rise between neighbouring x, per series | ≤ tol (0) |
 //! | `monotone_increasing` / `monotone_increasing(tol)` | largest fall between neighbouring x, per series | ≤ tol (0) |
@@ -15,6 +15,13 @@
 //! | `min_near(x, tol)` | smallest mean | in [x − tol, x + tol] |
 //! | `mean_near(x, tol)` | mean of the means | in [x − tol, x + tol] |
 //! | `collapse(rel)` | largest (max − min)/|mean| across series at a shared x | ≤ rel |
+//!
+//! Every edge is inclusive. Each statistic also carries a standard error from the points'
+//! own standard errors ([`Stat::se`]: the se of the point it picks, √(se₁² + se₂²) for a step,
+//! √Σse²/n for a mean of means); the verdict ([`super::verdict`]) prefers the bootstrap se of
+//! the whole statistic where the case has independent samples, and judges the interval
+//! statistic ± 2 se against the band, so a "monotone decrease" whose worst step is within its
+//! noise is *inconclusive*.
 
 use super::Series;
 
@@ -35,14 +42,17 @@ pub struct Stat {
     pub value: f64,
     /// Its band; `None` is an open side.
     pub band: [Option<f64>; 2],
-    /// Whether the claim holds.
+    /// Whether the statistic itself lies in its band (edges inclusive).
     pub holds: bool,
+    /// Its standard error from the points' standard errors; `None` where a point it rests on
+    /// has one sample.
+    pub se: Option<f64>,
 }
 
 impl Stat {
-    fn within(value: f64, lo: Option<f64>, hi: Option<f64>) -> Self {
+    fn within((value, se): (f64, Option<f64>), lo: Option<f64>, hi: Option<f64>) -> Self {
         let holds = value.is_finite() && lo.is_none_or(|l| value >= l) && hi.is_none_or(|h| value <= h);
-        Self { value, band: [lo, hi], holds }
+        Self { value, band: [lo, hi], holds, se }
     }
 }
 
@@ -61,7 +71,20 @@ pub struct Def {
 }
 
 fn means<'a>(series: &'a [&'a Series]) -> impl Iterator<Item = f64> + 'a {
-    series.iter().flat_map(|s| s.points.iter().map(|p| p.mean))
+    points(series).map(|p| p.mean)
+}
+
+fn points<'a>(series: &'a [&'a Series]) -> impl Iterator<Item = &'a super::Point> + 'a {
+    series.iter().flat_map(|s| s.points.iter())
+}
+
+/// The point with the largest (`sign` = 1) or smallest (−1) mean: (mean, se).
+fn extreme(series: &[&Series], sign: f64) -> Result<(f64, Option<f64>), String> {
+    nonempty(series)?;
+    let p = points(series)
+        .max_by(|a, b| (sign * a.mean).total_cmp(&(sign * b.mean)))
+        .expect("non-empty");
+    Ok((p.mean, p.se))
 }
 
 fn nonempty(series: &[&Series]) -> Result<(), String> {
@@ -72,46 +95,55 @@ fn nonempty(series: &[&Series]) -> Result<(), String> {
     }
 }
 
-fn max_mean(s: &[&Series]) -> Result<f64, String> {
-    nonempty(s)?;
-    Ok(means(s).fold(f64::NEG_INFINITY, f64::max))
+fn max_mean(s: &[&Series]) -> Result<(f64, Option<f64>), String> {
+    extreme(s, 1.0)
 }
 
-fn min_mean(s: &[&Series]) -> Result<f64, String> {
-    nonempty(s)?;
-    Ok(means(s).fold(f64::INFINITY, f64::min))
+fn min_mean(s: &[&Series]) -> Result<(f64, Option<f64>), String> {
+    extreme(s, -1.0)
 }
 
-fn worst_step(series: &[&Series], sign: f64) -> Result<f64, String> {
-    let mut worst = f64::NEG_INFINITY;
+/// √(a² + b²) of two standard errors, `None` if either is.
+fn quad(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    Some(a?.hypot(b?))
+}
+
+fn worst_step(series: &[&Series], sign: f64) -> Result<(f64, Option<f64>), String> {
+    let mut worst = (f64::NEG_INFINITY, None);
     for s in series {
         for w in s.points.windows(2) {
-            worst = worst.max(sign * (w[1].mean - w[0].mean));
+            let step = sign * (w[1].mean - w[0].mean);
+            if step > worst.0 {
+                worst = (step, quad(w[0].se, w[1].se));
+            }
         }
     }
-    if worst == f64::NEG_INFINITY {
+    if worst.0 == f64::NEG_INFINITY {
         Err("monotonicity needs a series with at least two points".into())
     } else {
         Ok(worst)
     }
 }
 
-fn collapse(series: &[&Series], rel: f64) -> Result<f64, String> {
+fn collapse(series: &[&Series]) -> Result<(f64, Option<f64>), String> {
     let mut xs: Vec<f64> = series.iter().flat_map(|s| s.points.iter().map(|p| p.x)).collect();
     xs.sort_by(f64::total_cmp);
     xs.dedup();
-    let mut worst = f64::NEG_INFINITY;
+    let mut worst = (f64::NEG_INFINITY, None);
     for x in xs {
-        let ys: Vec<f64> = series.iter().filter_map(|s| s.points.iter().find(|p| p.x == x).map(|p| p.mean)).collect();
+        let ys: Vec<&super::Point> = series.iter().filter_map(|s| s.points.iter().find(|p| p.x == x)).collect();
         if ys.len() < 2 {
             continue;
         }
-        let (lo, hi) = ys.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| (a.min(y), b.max(y)));
-        let mean = ys.iter().sum::<f64>() / ys.len() as f64;
-        worst = worst.max((hi - lo) / mean.abs());
+        let lo = ys.iter().min_by(|a, b| a.mean.total_cmp(&b.mean)).expect("two points");
+        let hi = ys.iter().max_by(|a, b| a.mean.total_cmp(&b.mean)).expect("two points");
+        let mean = ys.iter().map(|p| p.mean).sum::<f64>() / ys.len() as f64;
+        let rel = (hi.mean - lo.mean) / mean.abs();
+        if rel > worst.0 {
+            worst = (rel, quad(hi.se, lo.se).map(|s| s / mean.abs()));
+        }
     }
-    let _ = rel;
-    if worst == f64::NEG_INFINITY {
+    if worst.0 == f64::NEG_INFINITY {
         Err("collapse needs at least two series sharing an x".into())
     } else {
         Ok(worst)
@@ -139,7 +171,7 @@ pub const REGISTRY: &[Def] = &[
         eval: |s, a| {
             let (lo, hi) = (min_mean(s)?, max_mean(s)?);
             let c = 0.5 * (a[0] + a[1]);
-            let far = if (hi - c).abs() >= (lo - c).abs() { hi } else { lo };
+            let far = if (hi.0 - c).abs() >= (lo.0 - c).abs() { hi } else { lo };
             Ok(Stat::within(far, Some(a[0]), Some(a[1])))
         },
     },
@@ -175,14 +207,16 @@ pub const REGISTRY: &[Def] = &[
             nonempty(s)?;
             let m: Vec<f64> = means(s).collect();
             let mean = m.iter().sum::<f64>() / m.len() as f64;
-            Ok(Stat::within(mean, Some(a[0] - a[1]), Some(a[0] + a[1])))
+            let var: Option<f64> = points(s).map(|p| p.se.map(|e| e * e)).sum();
+            let se = var.map(|v| v.sqrt() / m.len() as f64);
+            Ok(Stat::within((mean, se), Some(a[0] - a[1]), Some(a[0] + a[1])))
         },
     },
     Def {
         name: "collapse",
         arity: (1, 1),
         signature: "collapse(rel)",
-        eval: |s, a| Ok(Stat::within(collapse(s, a[0])?, None, Some(a[0]))),
+        eval: |s, a| Ok(Stat::within(collapse(s)?, None, Some(a[0]))),
     },
 ];
 
@@ -290,6 +324,8 @@ mod tests {
         assert!(p("max_near(3.1, 0.01)").holds);
         let c = p("collapse(0.06)");
         assert!(c.holds && (c.value - 0.1 / 2.05).abs() < 1e-12, "{c:?}");
+        // One sample per point: no se.
+        assert_eq!(c.se, None);
         assert!(Predicate::parse("collapse(0.1)").unwrap().eval(&[&a]).is_err());
         assert_eq!(select(&all, Some("t R=20")).len(), 1);
     }

@@ -25,7 +25,10 @@
 //! equation, a short quote), the dissertation's own stated `uncertainty` if it gives one,
 //! and `why` the band (or the predicate's tolerance) is as wide as it is. A deviation that
 //! is understood is recorded in `known_deviation` (the reason and what was tried); the
-//! band stays as it is.
+//! band stays as it is. An entry that the quick tier cannot resolve declares
+//! `quick_inconclusive` (why); a band `value` that is not the text's own number names where it
+//! comes from in `estimate`. An entry whose source `chapter` is `harness` is a numerical check
+//! of the harness's own (an energy error, a failed-run count), not a claim of the text.
 //!
 //! Unknown fields, non-finite numbers, bands with lo > hi, values outside their own band,
 //! unparsable predicates and an `id` that is not the file's stem are errors naming the
@@ -86,6 +89,16 @@ pub struct Entry {
     /// other fidelity the entry is judged as if it had no `known_deviation`.
     #[serde(default)]
     pub known_deviation_at: Option<super::Fidelity>,
+    /// Why the entry may read *inconclusive* (or *not-run*) at quick fidelity: the se that
+    /// the quick tier's few samples leave, or what it does not run. Without it an
+    /// inconclusive entry fails the quick test.
+    #[serde(default)]
+    pub quick_inconclusive: Option<String>,
+    /// Band entries whose `value` is not a number the dissertation prints: where the value
+    /// comes from (read off a figure, a placeholder at the band's centre, the project's own
+    /// estimate). The report then shows it in the "estimate" column, not as the text's.
+    #[serde(default)]
+    pub estimate: Option<String>,
 }
 
 /// What an entry checks, after validation.
@@ -200,6 +213,14 @@ impl ReferenceData {
             }
             if e.known_deviation.as_deref().is_some_and(|r| r.trim().is_empty()) {
                 return Err(err(&format!("entries.{name}.known_deviation"), "must give the reason".into()));
+            }
+            for (field, text) in [("quick_inconclusive", &e.quick_inconclusive), ("estimate", &e.estimate)] {
+                if text.as_deref().is_some_and(|r| r.trim().is_empty()) {
+                    return Err(err(&format!("entries.{name}.{field}"), "must give the reason".into()));
+                }
+            }
+            if e.estimate.is_some() && e.predicate.is_some() {
+                return Err(err(&format!("entries.{name}.estimate"), "only band entries have a value".into()));
             }
             if e.known_deviation_at.is_some() && e.known_deviation.is_none() {
                 return Err(err(

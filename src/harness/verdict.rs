@@ -1,7 +1,21 @@
-//! Verdicts: each reference entry ends `reproduced`, `deviates` (outside its band) or
-//! `not-run` (its quantity or series was not produced, e.g. a fit that is not available),
-//! always with the value and the band. Bands are never widened; a known deviation keeps
-//! its verdict `deviates` and carries its reason.
+//! Verdicts: each reference entry ends `reproduced`, `inconclusive`, `deviates` or `not-run`,
+//! always with the value, its standard error and the band. Bands are never widened; a known
+//! deviation keeps its verdict and carries its reason.
+//!
+//! **The rule.** Every entry's value carries a standard error: the bootstrap se of the whole
+//! statistic ([`super::bootstrap`]) where the case has independent samples, otherwise the se
+//! its predicate propagates from the points' standard errors, otherwise 0 (a deterministic
+//! quantity, stated as such). The verdict judges the interval value ± 2 se — for a quantity
+//! the case declares discrete (an argmax, [`super::Outcome::discrete`]), the central 95 % of its
+//! bootstrap distribution instead — against the band (edges inclusive):
+//!
+//! * *reproduced*: the whole interval lies inside the band;
+//! * *inconclusive*: the interval straddles an edge;
+//! * *deviates*: the interval lies outside the band, or the value is not finite;
+//! * *not-run*: the quantity or series was not produced.
+//!
+//! A fit's own (possibly Birge-scaled) standard error is shown beside the value but never widens
+//! the interval. An inconclusive entry states how many samples would resolve it (se ∝ 1/√n).
 
 use super::predicate::{select, Stat};
 use super::reference::{Check, ReferenceData};
@@ -12,19 +26,22 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Verdict {
-    /// Inside its band / the claim holds.
+    /// The whole interval value ± 2 se lies inside the band.
     Reproduced,
-    /// Outside its band / the claim fails.
+    /// The interval straddles a band edge: the samples cannot tell.
+    Inconclusive,
+    /// The interval lies outside the band (or the claim fails outright).
     Deviates,
     /// Not evaluated (the quantity or series is missing).
     NotRun,
 }
 
 impl Verdict {
-    /// `reproduced`, `deviates`, `not-run`.
+    /// `reproduced`, `inconclusive`, `deviates`, `not-run`.
     pub fn name(self) -> &'static str {
         match self {
             Verdict::Reproduced => "reproduced",
+            Verdict::Inconclusive => "inconclusive",
             Verdict::Deviates => "deviates",
             Verdict::NotRun => "not-run",
         }
@@ -44,16 +61,38 @@ pub struct EntryResult {
     pub name: String,
     /// `band` or the predicate as written.
     pub check: String,
-    /// The dissertation's value (band entries).
+    /// The reference value (band entries): the dissertation's, or the project's estimate when
+    /// `estimate` is set.
     pub reference: Option<f64>,
     /// The reproduced value or statistic.
     pub value: Option<f64>,
+    /// Its standard error (0 for a deterministic quantity).
+    #[serde(default)]
+    pub se: Option<f64>,
+    /// Where `se` comes from (`bootstrap: 200 resamples of 100 lattices (sample)`,
+    /// `points' standard errors`, `deterministic`).
+    #[serde(default)]
+    pub se_from: String,
+    /// The interval the verdict judges: value ± 2 se, or the bootstrap's central 95 % for a
+    /// discrete quantity.
+    #[serde(default)]
+    pub interval: Option<[f64; 2]>,
     /// The band; `None` is an open side.
     pub band: [Option<f64>; 2],
     /// The verdict.
     pub verdict: Verdict,
-    /// The reference's known-deviation reason, if any.
+    /// The reference's known-deviation reason, if any (at this fidelity).
     pub known_deviation: Option<String>,
+    /// The reference's reason why the entry may be inconclusive at quick fidelity.
+    #[serde(default)]
+    pub quick_inconclusive: Option<String>,
+    /// Where the reference value comes from when it is not the text's own number.
+    #[serde(default)]
+    pub estimate: Option<String>,
+    /// For an inconclusive entry: the number of independent samples at which 2 se would fit
+    /// between the value and the nearest edge (se ∝ 1/√n); `None` when not estimable.
+    #[serde(default)]
+    pub samples_to_resolve: Option<f64>,
     /// Why not run, or what the predicate measured.
     pub detail: String,
     /// Not run because the case declared the quantity pending ([`Outcome::pending`]).
@@ -61,8 +100,67 @@ pub struct EntryResult {
     pub pending: bool,
 }
 
-/// Evaluates every entry of `reference` on `outcome` (in the entries' name order).
-pub fn evaluate(reference: &ReferenceData, outcome: &Outcome) -> Vec<EntryResult> {
+/// The bootstrap replicates of a case's outcome, for [`evaluate`].
+pub struct Replicates<'a> {
+    /// One outcome per replicate (`None` where the replicate's reduction failed).
+    pub outcomes: &'a [Option<Outcome>],
+    /// The resampled coordinate (`sample`).
+    pub unit: &'a str,
+    /// How many independent units were resampled.
+    pub units: usize,
+}
+
+/// The statistic an entry checks, on one outcome: (value, band, se from the points) or why
+/// there is none.
+type EntryStat = Result<(f64, [Option<f64>; 2], Option<f64>), String>;
+
+fn statistic(check: &Check, name: &str, outcome: &Outcome) -> EntryStat {
+    match check {
+        Check::Band { quantity, band, .. } => match outcome.quantity(quantity) {
+            Some(v) => Ok((v, [Some(band[0]), Some(band[1])], None)),
+            None => Err(match outcome.pending.get(quantity) {
+                Some(why) => format!("pending: {why}"),
+                None => format!("the outcome has no quantity `{quantity}`"),
+            }),
+        },
+        Check::Claim { predicate, series } => {
+            if let Some(why) = outcome.pending.get(name) {
+                return Err(format!("pending: {why}"));
+            }
+            let sel = select(&outcome.series, series.as_deref());
+            predicate.eval(&sel).map(|Stat { value, band, se, .. }| (value, band, se))
+        }
+    }
+}
+
+/// Judges `interval` (containing `value`) against `band`, edges inclusive (module docs).
+pub fn judge(value: f64, interval: [f64; 2], band: [Option<f64>; 2]) -> Verdict {
+    let inside = |x: f64| band[0].is_none_or(|l| x >= l) && band[1].is_none_or(|h| x <= h);
+    if !(value.is_finite() && interval[0].is_finite() && interval[1].is_finite()) {
+        return Verdict::Deviates;
+    }
+    if inside(interval[0]) && inside(interval[1]) {
+        Verdict::Reproduced
+    } else if band[0].is_some_and(|l| interval[1] < l) || band[1].is_some_and(|h| interval[0] > h) {
+        Verdict::Deviates
+    } else {
+        Verdict::Inconclusive
+    }
+}
+
+/// Samples at which 2 se would fit between `value` and the nearest band edge, from `n` units
+/// and standard error `se` (se ∝ 1/√n): n·(2 se/d)². `None` when d = 0 or nothing is known.
+pub fn samples_to_resolve(value: f64, se: f64, n: usize, band: [Option<f64>; 2]) -> Option<f64> {
+    let d = band.iter().flatten().map(|e| (value - e).abs()).fold(f64::INFINITY, f64::min);
+    (n > 0 && se > 0.0 && d > 0.0 && d.is_finite()).then(|| (n as f64 * (2.0 * se / d).powi(2)).ceil())
+}
+
+/// Fewest successful replicates from which a bootstrap se is taken.
+pub const MIN_REPLICATES: usize = 20;
+
+/// Evaluates every entry of `reference` on `outcome` (in the entries' name order), with the
+/// standard errors from `replicates` where given (module docs: the rule).
+pub fn evaluate(reference: &ReferenceData, outcome: &Outcome, replicates: Option<&Replicates>) -> Vec<EntryResult> {
     reference
         .entries
         .iter()
@@ -70,58 +168,96 @@ pub fn evaluate(reference: &ReferenceData, outcome: &Outcome) -> Vec<EntryResult
             let check = entry.check(name).expect("reference data is validated when loaded");
             let mut r = EntryResult {
                 name: name.clone(),
-                check: String::new(),
-                reference: None,
+                check: match &check {
+                    Check::Band { quantity, .. } => format!("band on `{quantity}`"),
+                    Check::Claim { predicate, .. } => predicate.to_string(),
+                },
+                reference: match &check {
+                    Check::Band { value, .. } => Some(*value),
+                    Check::Claim { .. } => None,
+                },
                 value: None,
-                band: [None, None],
+                se: None,
+                se_from: String::new(),
+                interval: None,
+                band: match &check {
+                    Check::Band { band, .. } => [Some(band[0]), Some(band[1])],
+                    Check::Claim { .. } => [None, None],
+                },
                 verdict: Verdict::NotRun,
                 known_deviation: entry.known_deviation.clone(),
+                quick_inconclusive: entry.quick_inconclusive.clone(),
+                estimate: entry.estimate.clone(),
+                samples_to_resolve: None,
                 detail: String::new(),
                 pending: false,
             };
-            match check {
-                Check::Band { quantity, value, band } => {
-                    r.check = format!("band on `{quantity}`");
-                    r.reference = Some(value);
-                    r.band = [Some(band[0]), Some(band[1])];
-                    match outcome.quantity(&quantity) {
-                        Some(v) => {
-                            r.value = Some(v);
-                            let inside = v.is_finite() && band[0] <= v && v <= band[1];
-                            r.verdict = if inside { Verdict::Reproduced } else { Verdict::Deviates };
-                            if let Some(f) = outcome.fits.get(&quantity) {
-                                r.detail = format!("fit ± {:.3e}", f.stderr);
-                            }
-                        }
-                        None => {
-                            r.pending = outcome.pending.contains_key(&quantity);
-                            r.detail = match outcome.pending.get(&quantity) {
-                                Some(why) => format!("pending: {why}"),
-                                None => format!("the outcome has no quantity `{quantity}`"),
-                            }
-                        }
-                    }
+            let (value, band, point_se) = match statistic(&check, name, outcome) {
+                Ok(s) => s,
+                Err(why) => {
+                    r.pending = why.starts_with("pending: ");
+                    r.detail = why;
+                    return r;
                 }
-                Check::Claim { predicate, series } => {
-                    r.check = predicate.to_string();
-                    // A claim the case cannot evaluate yet is declared pending under its entry name.
-                    if let Some(why) = outcome.pending.get(name) {
-                        r.pending = true;
-                        r.detail = format!("pending: {why}");
-                        return r;
-                    }
-                    let sel = select(&outcome.series, series.as_deref());
-                    match predicate.eval(&sel) {
-                        Ok(Stat { value, band, holds }) => {
-                            r.value = Some(value);
-                            r.band = band;
-                            r.verdict = if holds { Verdict::Reproduced } else { Verdict::Deviates };
-                            r.detail = format!("over {} series", sel.len());
-                        }
-                        Err(why) => r.detail = why,
-                    }
+            };
+            r.value = Some(value);
+            r.band = band;
+            let quantity = match &check {
+                Check::Band { quantity, .. } => quantity.as_str(),
+                Check::Claim { .. } => name.as_str(),
+            };
+            let discrete = outcome.discrete.contains(quantity);
+            let boot: Option<(Vec<f64>, &Replicates)> = replicates.and_then(|reps| {
+                let v: Vec<f64> = reps
+                    .outcomes
+                    .iter()
+                    .flatten()
+                    .filter_map(|o| statistic(&check, name, o).ok().map(|s| s.0))
+                    .filter(|v| v.is_finite())
+                    .collect();
+                (v.len() >= MIN_REPLICATES).then_some((v, reps))
+            });
+            let (se, interval) = match (&boot, point_se) {
+                (Some((v, reps)), _) => {
+                    let se = super::bootstrap::sd(v).unwrap_or(0.0);
+                    r.se_from = format!(
+                        "bootstrap: {} of {} resamples of {} `{}`",
+                        v.len(),
+                        reps.outcomes.len(),
+                        reps.units,
+                        reps.unit
+                    );
+                    let interval = if discrete {
+                        r.se_from += ", central 95 %";
+                        super::bootstrap::percentile_95(v).expect("non-empty")
+                    } else {
+                        [value - 2.0 * se, value + 2.0 * se]
+                    };
+                    (se, interval)
                 }
+                (None, Some(se)) => {
+                    r.se_from = "points' standard errors".into();
+                    (se, [value - 2.0 * se, value + 2.0 * se])
+                }
+                (None, None) => {
+                    r.se_from = "deterministic".into();
+                    (0.0, [value, value])
+                }
+            };
+            r.se = Some(se);
+            r.interval = Some(interval);
+            r.verdict = judge(value, interval, band);
+            if r.verdict == Verdict::Inconclusive {
+                let n = boot.as_ref().map_or(0, |(_, reps)| reps.units);
+                r.samples_to_resolve = samples_to_resolve(value, se, n, band);
             }
+            r.detail = match (&check, outcome.fits.get(quantity)) {
+                (Check::Band { .. }, Some(f)) => format!("fit ± {:.3e}", f.stderr),
+                (Check::Band { .. }, None) => String::new(),
+                (Check::Claim { series, .. }, _) => {
+                    format!("over {} series", select(&outcome.series, series.as_deref()).len())
+                }
+            };
             r
         })
         .collect()
@@ -158,12 +294,30 @@ mod tests {
         let reference = ReferenceData::parse(std::path::Path::new("fig9_01.json"), text).unwrap();
         let mut outcome = Outcome::default();
         outcome.pending.insert("flattens".into(), "needs 6400 points".into());
-        let r = &evaluate(&reference, &outcome)[0];
+        let r = &evaluate(&reference, &outcome, None)[0];
         assert_eq!(r.verdict, Verdict::NotRun);
         assert!(r.pending && r.detail.contains("needs 6400 points"), "{r:?}");
         // Without the declaration the same claim is evaluated (and fails for want of series).
-        let r = &evaluate(&reference, &Outcome::default())[0];
+        let r = &evaluate(&reference, &Outcome::default(), None)[0];
         assert!(!r.pending, "{r:?}");
+    }
+
+    #[test]
+    fn the_interval_decides() {
+        let band = [Some(0.0), Some(1.0)];
+        assert_eq!(judge(0.5, [0.4, 0.6], band), Verdict::Reproduced);
+        assert_eq!(judge(0.95, [0.9, 1.0], band), Verdict::Reproduced);
+        assert_eq!(judge(0.95, [0.85, 1.05], band), Verdict::Inconclusive);
+        assert_eq!(judge(1.05, [0.95, 1.15], band), Verdict::Inconclusive);
+        assert_eq!(judge(1.2, [1.1, 1.3], band), Verdict::Deviates);
+        assert_eq!(judge(-0.2, [-0.3, -0.1], band), Verdict::Deviates);
+        assert_eq!(judge(f64::NAN, [0.0, 0.0], band), Verdict::Deviates);
+        assert_eq!(judge(5.0, [4.0, 6.0], [None, Some(10.0)]), Verdict::Reproduced);
+        assert_eq!(judge(9.0, [8.0, 11.0], [None, Some(10.0)]), Verdict::Inconclusive);
+        // 1.948 ± 0.063 against an upper edge of 2 (0.052 away): 2 se fits at n·(0.126/0.052)².
+        let n = samples_to_resolve(1.948, 0.063, 400, [Some(1.0), Some(2.0)]).unwrap();
+        assert_eq!(n, (400.0 * (0.126f64 / 0.052).powi(2)).ceil());
+        assert_eq!(samples_to_resolve(1.0, 0.1, 10, [Some(1.0), Some(2.0)]), None);
     }
 
     #[test]

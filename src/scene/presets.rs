@@ -142,17 +142,29 @@ pub fn oblique_ch5(
     );
     spec.bodies[0].position = [0.0, provisional_lift];
     spec.bodies[0].velocity = [v_t, -v_n];
-    // The gap between the disk's lowest point and the wall's highest top point, from the built lattices.
-    let (lift, gap) = match spec.build() {
-        Ok(sim) => {
+    // The gap between the disk's lowest point and the wall's highest top point, from the built
+    // lattices: it depends only on the lattices (and on whether the scene builds), so it is
+    // computed once per lattice key and reused for every angle and speed of a sweep.
+    let key = LatticeKey {
+        n_disk,
+        n_wall,
+        wall_ka_bits: wall_ka_ratio.to_bits(),
+        roughness_bits: roughness.to_bits(),
+        seed,
+        lift_bits: provisional_lift.to_bits(),
+    };
+    let (lift, gap) = match lattice_extent(key, || {
+        spec.build().ok().map(|sim| {
             let p = sim.state.split();
             let (disk, wall) = (sim.body("disk").expect("named"), sim.body("wall").expect("named"));
             let low = disk.range.clone().map(|i| p.y[i]).fold(f64::INFINITY, f64::min) - provisional_lift;
             let high = wall.top.iter().map(|&i| p.y[i as usize]).fold(f64::NEG_INFINITY, f64::max);
-            (high - low + disk.spacing + margin, disk.spacing + margin)
-        }
+            (high - low, disk.spacing)
+        })
+    }) {
+        Some((reach, spacing)) => (reach + spacing + margin, spacing + margin),
         // An invalid scene keeps the provisional lift; running it reports the error.
-        Err(_) => (provisional_lift, provisional_lift - 1.0),
+        None => (provisional_lift, provisional_lift - 1.0),
     };
     // Free flight until the lowest point reaches the highest wall point.
     let t_free = gap / v_n.max(1e-12);
@@ -162,6 +174,38 @@ pub fn oblique_ch5(
     spec.bodies[0].position = [(-v_t * (t_free + 0.5 * t_c)).max(-3.0), lift];
     spec.stop.t_max = t_free + 4.0 * t_c + 20.0;
     spec
+}
+
+/// What [`oblique_ch5`]'s starting height depends on: the two lattices (point counts, roughness,
+/// seed), the wall's spring ratio (which decides only whether the scene is valid) and the
+/// provisional lift the lattices are measured at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct LatticeKey {
+    n_disk: usize,
+    n_wall: usize,
+    wall_ka_bits: u64,
+    roughness_bits: u64,
+    seed: u64,
+    lift_bits: u64,
+}
+
+/// `measure()` for `key`, computed once per process: (highest wall point − lowest disk point
+/// relative to the disk's centre, disk spacing), or `None` when the scene does not build. A
+/// full-fidelity Ch. 5 plan lists ≈ 6 000 impacts on a few hundred lattices; building each
+/// run's lattices (spade triangulation, bond tables, ≈ 5 ms) only for this number made listing
+/// the plan take minutes.
+fn lattice_extent(key: LatticeKey, measure: impl FnOnce() -> Option<(f64, f64)>) -> Option<(f64, f64)> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static MEMO: OnceLock<Mutex<HashMap<LatticeKey, Option<(f64, f64)>>>> = OnceLock::new();
+    let memo = MEMO.get_or_init(Default::default);
+    if let Some(v) = memo.lock().expect("memo lock").get(&key) {
+        return *v;
+    }
+    // Measured outside the lock, so that plans built on several threads do not wait on each other.
+    let v = measure();
+    memo.lock().expect("memo lock").insert(key, v);
+    v
 }
 
 /// `spec` with every body's nearest-neighbour spring constants k_a, k_b multiplied by `factor`

@@ -443,7 +443,7 @@ mod tests {
     }
 
     #[test]
-    fn maw_example_from_the_brief() {
+    fn maw_at_fig4_7_parameters() {
         let p = ps(&[("mu", 0.18), ("e", 0.8), ("eta", 1.015), ("beta_x", 3.02), ("beta_z", 1.0)]);
         let xs: Vec<f64> = (0..200).map(|i| 0.1 + 9.9 * i as f64 / 199.0).collect();
         let c = evaluate("maw", &p, &xs).unwrap();
