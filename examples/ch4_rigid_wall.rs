@@ -1,6 +1,6 @@
-//! Issue 9's "rigid potential wall instead of an elastic one where the wall's compliance does
-//! not matter", measured on the Ch. 4 scene (`scene::presets::oblique_ch4_centred`, the scene of
-//! Figs 4.5–4.7).
+//! The economy `ch4_rigid_wall`: a rigid potential wall instead of an elastic one, where the wall's
+//! compliance would not matter, measured on the Ch. 4 scene (`scene::presets::oblique_ch4_centred`,
+//! the scene of Figs 4.5–4.7).
 //!
 //! Each sample is run twice on the same disk lattice (pool seed 1000 + s): once on Ch. 4.1's
 //! elastic random wall (1600 points, k_a = 10, rough surface δ = 0.03 R, Eq 1.15–1.16 contact),

@@ -1,5 +1,5 @@
 //! Largest stable time step of each integrator for model A on the potential wall, against
-//! the wall stiffness a0 (groundwork for issue 9's stability chart).
+//! the wall stiffness a0 (groundwork for the `stability_dt` case's chart).
 //!
 //! Scene: `scene::presets::model_a` with R = 10 d0 (367 points), v = 0.1c, θ = π/72, the
 //! scene's default checks (a run whose relative energy error exceeds 10⁻² or whose state

@@ -156,43 +156,9 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
     }
 }
 
-/// Bootstrap replicas of the spread change's standard error.
-const SPREAD_REPLICAS: u64 = 2000;
-/// Base seed of that bootstrap (any fixed value: the result depends only on it).
-const SPREAD_SEED: u64 = 4064;
-
 /// Sample sd of `v` (n − 1), `None` below two values.
 fn sd(v: &[f64]) -> Option<f64> {
     Point::reduce(0.0, v).and_then(|p| p.sd)
-}
-
-/// Standard error of spread(hi) − spread(lo) by a bootstrap over lattice samples: in each
-/// replica, at every angle of `angles`, both sizes' samples (cot γ, β) are redrawn with
-/// replacement, and the spread (sd over the angles of the mean β) is recomputed. Replica r
-/// draws from `initial::rng_for(sample_seed(SPREAD_SEED, r))`: deterministic.
-fn spread_change_se(lo: &[(f64, f64)], hi: &[(f64, f64)], angles: &[f64]) -> Option<f64> {
-    use rand::RngExt;
-    let group = |s: &[(f64, f64)]| -> Vec<Vec<f64>> {
-        angles.iter().map(|a| s.iter().filter(|(c, _)| c == a).map(|(_, b)| *b).collect()).collect()
-    };
-    let (lo, hi) = (group(lo), group(hi));
-    if lo.iter().chain(&hi).any(|g| g.is_empty()) {
-        return None;
-    }
-    let diffs: Vec<f64> = (0..SPREAD_REPLICAS)
-        .filter_map(|r| {
-            let mut rng = crate::initial::rng_for(crate::initial::sample_seed(SPREAD_SEED, r));
-            let mut spread = |groups: &[Vec<f64>]| -> Option<f64> {
-                let means: Vec<f64> = groups
-                    .iter()
-                    .map(|g| (0..g.len()).map(|_| g[rng.random_range(0..g.len())]).sum::<f64>() / g.len() as f64)
-                    .collect();
-                sd(&means)
-            };
-            Some(spread(&hi)? - spread(&lo)?)
-        })
-        .collect();
-    sd(&diffs)
 }
 
 fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::SceneSpec {
@@ -395,9 +361,13 @@ impl Reproduction for Case {
         let large = beta("n6400", "beta N=6400");
         let large_cot =
             |s: &Series| -> Vec<f64> { s.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect() };
+        // The spread of the mean β over the angles, noise-corrected: √max(0, sd² − ⟨se²⟩), the
+        // part that the per-angle standard errors do not explain (harness::bootstrap).
         let spread = |s: &Series, angles: &[f64]| -> Option<f64> {
-            let m: Vec<f64> = s.points.iter().filter(|p| angles.contains(&p.x)).map(|p| p.mean).collect();
-            sd(&m)
+            let pts: Vec<&Point> = s.points.iter().filter(|p| angles.contains(&p.x)).collect();
+            let m: Vec<f64> = pts.iter().map(|p| p.mean).collect();
+            let se: Vec<f64> = pts.iter().filter_map(|p| p.se).collect();
+            sd(&m).map(|sd| crate::harness::bootstrap::noise_corrected(sd, &se))
         };
         let mut flat = vec![];
         for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main), (LARGE_POINTS, &large)] {
@@ -415,20 +385,12 @@ impl Reproduction for Case {
             let angles: Vec<f64> = large_cot(lo.1).into_iter().filter(|x| hi_angles.contains(x)).collect();
             match (spread(lo.1, &angles), spread(hi.1, &angles)) {
                 (Some(a), Some(b)) => {
-                    let se = spread_change_se(
-                        &ch4::samples_of(runs, lo.2, "beta"),
-                        &ch4::samples_of(runs, hi.2, "beta"),
-                        &angles,
-                    );
-                    if let Some(se) = se {
-                        out.values.insert(format!("{key}_se"), se);
-                    }
                     out.notes.push(format!(
-                        "β spread over cot γ ≥ 2.5, {} → {} points: {a:.3} → {b:.3}, change {:+.3} ± {} (bootstrap over lattices, {SPREAD_REPLICAS} replicas).",
+                        "β spread over cot γ ≥ 2.5 (noise-corrected), {} → {} points: {a:.3} → {b:.3}, change {:+.3} \
+                         (its se is the harness's bootstrap over lattices, in the verdict table).",
                         lo.0,
                         hi.0,
                         b - a,
-                        se.map_or("-".into(), |s| format!("{s:.3}"))
                     ));
                     out.values.insert(key, b - a);
                 }

@@ -23,12 +23,15 @@
 //! **Operational claims.** The angles are split by the regimes of the dissertation's
 //! parameter set (App. B.3): *small* cot γ = gross slip (iii, cot γ < 1.34), *intermediate*
 //! = slip–stick–slip (ii), *large* = initial stick (i, cot γ > 1/(μη²) = 5.39). Per region the
-//! rms of (mean β − theory) is `maw_rms_small`, `maw_rms_intermediate`, `maw_rms_large` (and
+//! noise-corrected rms of (mean β − theory), √max(0, rms² − ⟨se²⟩), is `maw_rms_small`,
+//! `maw_rms_intermediate`, `maw_rms_large` (and
 //! `scene_rms_*` for the scene parameters, split by their own regimes). "Consistent in the
 //! small region" is `maw_rms_small` in a band; "worse in the intermediate region" is
 //! `maw_intermediate_excess` = rms_intermediate − max(rms_small, rms_large) > 0. At quick
-//! fidelity the large region is not resolved (`PENDING_LARGE_QUICK`): `maw_rms_large` and
-//! `maw_intermediate_excess` are pending, their values listed with the suffix `_unresolved`.
+//! fidelity the large region holds cot γ = 6.67 and 10, whose 6-sample means of β have standard
+//! errors 0.47 and 0.69 (sample sd 1.2–1.7: spin from the normal impact divided by
+//! v_t = 0.01–0.015c), several times the 0.15 band: `maw_rms_large` and
+//! `maw_intermediate_excess` read *inconclusive* there, as their reference entries declare.
 //!
 //! **Fidelities.** As Figs 4.5/4.6 (the same runs): quick 10 angles × 6 samples, full 14 × 100.
 //!
@@ -36,7 +39,7 @@
 
 use super::shared::ch4::{self as ch4, MAIN};
 use crate::harness::{
-    Curve, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
+    Curve, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
 };
 use crate::theory::maw::{eta_eq_b5, inertia_coefficients_eq_b2, MawParams, MawRegime, RigidBody};
 use crate::theory::walton::maw_mu_eq4_7;
@@ -47,16 +50,12 @@ const NU_OURS: f64 = super::shared::RANDOM_LATTICE_NU;
 /// The case.
 pub struct Case;
 
-/// Why the large-cot region is not judged at quick fidelity.
-const PENDING_LARGE_QUICK: &str = "not resolvable at quick fidelity: the large-cot region (cot γ > 5.39) holds \
-cot γ = 6.67 and 10, whose 6-sample means of β have standard errors 0.47 and 0.69 (sample sd 1.2–1.7: spin from \
-the normal impact divided by v_t = 0.01–0.015c), several times the 0.15 band; 100 samples (full) bring them to \
-≈ 0.12–0.17. Their values are listed as maw_rms_large_unresolved and maw_intermediate_excess_unresolved.";
-
 /// rms of (mean β − theory) per regime of `regimes` (i, ii, iii), `None` where a region has
 /// no point.
 fn rms_by_regime(s: &Series, theory: &MawParams, regimes: &MawParams) -> [Option<f64>; 3] {
+    // Per regime: Σ residual², n, and the points' se² (for the noise correction √max(0, rms² − ⟨se²⟩)).
     let mut acc = [(0.0, 0usize); 3];
+    let mut se: [Vec<f64>; 3] = Default::default();
     for p in &s.points {
         let (Ok(b), Ok(r)) = (theory.beta(p.x), regimes.beta(p.x)) else { continue };
         let i = match r.regime {
@@ -66,8 +65,14 @@ fn rms_by_regime(s: &Series, theory: &MawParams, regimes: &MawParams) -> [Option
         };
         acc[i].0 += (p.mean - b.beta).powi(2);
         acc[i].1 += 1;
+        se[i].extend(p.se);
     }
-    acc.map(|(s, n)| (n > 0).then(|| (s / n as f64).sqrt()))
+    let mut k = 0;
+    acc.map(|(s, n)| {
+        let r = (n > 0).then(|| crate::harness::bootstrap::noise_corrected((s / n as f64).sqrt(), &se[k]));
+        k += 1;
+        r
+    })
 }
 
 impl Reproduction for Case {
@@ -95,7 +100,7 @@ impl Reproduction for Case {
     fn full_cost_estimate_s(&self) -> Option<f64> {
         Some(0.0)
     }
-    fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
         let mut out = Outcome {
             plot: PlotSpec {
@@ -153,19 +158,16 @@ impl Reproduction for Case {
         }
         // Regions and residuals.
         let names = ["small", "intermediate", "large"];
-        // At quick fidelity the large-cot means are too noisy to judge (PENDING_LARGE_QUICK):
-        // their rms values are listed under `_unresolved` names.
-        let quick = cfg.fidelity == Fidelity::Quick;
+        // Noise-corrected rms residuals (rms_by_regime); at quick fidelity the large-cot means are
+        // noisy and their entries say so (`quick_inconclusive` in the reference data).
         let d = rms_by_regime(&main, &diss, &diss);
         for (name, v) in names.iter().zip(d) {
             if let Some(v) = v {
-                let suffix = if quick && *name == "large" { "_unresolved" } else { "" };
-                out.values.insert(format!("maw_rms_{name}{suffix}"), v);
+                out.values.insert(format!("maw_rms_{name}"), v);
             }
         }
         if let [Some(s), Some(i), Some(l)] = d {
-            let suffix = if quick { "_unresolved" } else { "" };
-            out.values.insert(format!("maw_intermediate_excess{suffix}"), i - s.max(l));
+            out.values.insert("maw_intermediate_excess".into(), i - s.max(l));
         }
         if let Some(p) = &scene {
             for (name, v) in names.iter().zip(rms_by_regime(&main, p, p)) {
@@ -185,11 +187,6 @@ impl Reproduction for Case {
             main.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
             main.points.iter().map(|q| (q.se.unwrap_or(f64::NAN) * 1e3).round() / 1e3).collect::<Vec<_>>()
         ));
-        if quick {
-            for name in ["maw_rms_large", "maw_intermediate_excess"] {
-                out.pending.insert(name.into(), PENDING_LARGE_QUICK.into());
-            }
-        }
         out.series.push(main);
         Ok(out)
     }

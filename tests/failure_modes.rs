@@ -1,7 +1,7 @@
-//! The physical failure modes of the spring models (issue 9, "where methods fail"), each shown
+//! The physical failure modes of the spring models (where the methods fail), each shown
 //! to happen where it should and not where it should not. Numerical failure (a step beyond the
 //! stability limit) is tested in `tests/scenes.rs` and charted by the `stability_dt` case;
-//! the others named by the issue live in cases, where their numbers are judged:
+//! the other failure modes live in cases, where their numbers are judged:
 //!
 //! * the soft wall's penetration at 0.1c (Ch. 5): `fig5_02`'s probe runs and its entry
 //!   `soft_runs_completing`; its cause, the folding of the wall's surface, is tested here;
@@ -44,7 +44,7 @@ fn fault(s: &SceneSpec) -> Option<(Fault, f64)> {
 
 #[test]
 fn model_a_folds_above_0_2c_and_not_at_0_2c() {
-    // Measured (session 6, θ = 0): no triangle turns over at 0.20c; at 0.22, 0.25, 0.27, 0.3c one
+    // Measured (commit 7837a3d9, θ = 0): no triangle turns over at 0.20c; at 0.22, 0.25, 0.27, 0.3c one
     // does, at t = 3.0, 1.07, 0.76, 0.66 R/c. Fig. 2.2's claim "no plastic deformation for
     // v_i ≤ 0.2c" and Fig. 2.10's plastic disk at 0.22c bracket the same speed.
     assert_eq!(fault(&with_inversion_check(model_a(0.2))), None, "0.2c must complete");

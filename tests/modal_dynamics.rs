@@ -125,7 +125,7 @@ fn failures_are_typed() {
         Err(SimError::Param(p)) => assert_eq!(p.name, "phi_max"),
         other => panic!("expected a phi_max error, got {other:?}"),
     }
-    // A bad step is refused when the system is built (every integrator is accepted since session 5).
+    // A bad step is refused when the system is built (every integrator is accepted since commit 97aaa2b5).
     assert!(matches!(ModalSystem::new(&ModelB { dt: -1e-3, ..ModelB::n437() }), Err(SimError::Param(_))));
     assert!(ModalSystem::new(&ModelB { method: Method::Rk4, ..ModelB::with_modes(10, 50) }).is_ok());
 }

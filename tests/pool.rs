@@ -2,7 +2,7 @@
 //! and within one process.
 
 use restitution::harness::{
-    cached_costs, execute, same_at_both_fidelities, Cache, Fidelity, HarnessError, Job, Outcome, ReferenceData,
+    cached_costs, execute, same_at_both_fidelities, Plan, Cache, Fidelity, HarnessError, Job, Outcome, ReferenceData,
     Reproduction, RunConfig, RunResult, RunSpec,
 };
 use restitution::integrate::Method;
@@ -95,10 +95,12 @@ fn two_cases_of_one_pool_compute_each_run_once_and_store_it_under_the_pool() {
     let spec = Pooled("fig9_03").runs(&cfg).remove(0);
     assert!(cache.lookup("pool/pool_test", &cfg, &spec).is_some());
     // The budget counts the pool's runs once, for the first case that uses them.
-    let costs = cached_costs(&[&Pooled("fig9_01"), &Pooled("fig9_02")], &cfg, &cache);
+    let (p1, p2) = (Plan::of(&Pooled("fig9_01"), &cfg), Plan::of(&Pooled("fig9_02"), &cfg));
+    let costs = cached_costs(&[(&Pooled("fig9_01"), &p1), (&Pooled("fig9_02"), &p2)], &cache);
     assert!(costs[0].seconds > 0.0 && costs[0].missing == 0 && costs[0].runs == 2, "{costs:?}");
     assert_eq!(costs[1].seconds, 0.0, "already counted: {costs:?}");
-    let full = cached_costs(&[&Pooled("fig9_01")], &RunConfig::new(Fidelity::Full), &cache);
+    let pf = Plan::of(&Pooled("fig9_01"), &RunConfig::new(Fidelity::Full));
+    let full = cached_costs(&[(&Pooled("fig9_01"), &pf)], &cache);
     assert_eq!((full[0].missing, full[0].seconds), (2, 0.0), "nothing cached at full: {full:?}");
     assert!(same_at_both_fidelities(&Pooled("fig9_01"), 1), "its runs ignore the fidelity");
     assert!(!same_at_both_fidelities(&ByFidelity, 1), "its full tier has one run more");
