@@ -63,7 +63,7 @@
 //! fraction of the stiff sweep's impacts that complete; the peak entries need the full sweep.
 //!
 //! **Fidelities.** quick: the bond-length probe (2 failing runs, ≈ 3 s) and the stiff sweep at
-//! `shared::ch5::QUICK_PSI1` = 0.5, 4.5 × 2 lattices (≈ 30 s of CPU); full: the stiff sweep at
+//! `shared::ch5::QUICK_PSI1` = 0.5, 2, 4.5, 10 × 3 lattices (≈ 20 s of CPU); full: the stiff sweep at
 //! `FULL_PSI1` (12 angles) × 100 lattices and the Ch. 5.4
 //! variants in the stiff reading with [`VARIANT_SAMPLES`] lattices per angle (our choice; the
 //! text gives no count): fixed v_n = 0.1 c at the angles where the slide v_t t_c (t_c ≈ 25 R/c)
@@ -224,6 +224,7 @@ impl Reproduction for Case {
             (Ok(slow), Ok(m)) => {
                 if let (Some(a), Some(b)) = (peak_of(&slow), peak_of(m)) {
                     out.values.insert("peak_shift_slow".into(), a - b);
+                    out.discrete.insert("peak_shift_slow".into());
                 }
                 let mut e = slow.e;
                 e.name = "e stiff |v| = 0.01c".into();
@@ -302,6 +303,7 @@ impl Reproduction for Case {
         if let Some((x, y)) = c5::peak(&s.e) {
             out.values.insert("e_max".into(), y);
             out.values.insert("psi1_at_e_peak".into(), x);
+            out.discrete.insert("psi1_at_e_peak".into());
         }
         let data: Vec<(f64, f64, f64)> = s.angles.clone();
         for (nu, which) in [(NU_DISSERTATION, "dissertation's"), (NU_OURS, "our lattice's")] {

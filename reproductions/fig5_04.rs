@@ -16,9 +16,10 @@
 //!
 //! **Status.** In the crate's bond-length reading every soft-wall impact at |v| = 0.1 c blows up
 //! (`fig5_02`); the sweep therefore runs in the stiff reading (every spring ×24.3, E = 9.54·10³,
-//! `FoldRule::Facing`), where every impact tried completes. The quick tier's two angles cannot
-//! place a peak or fit two parameters: the entries are `pending` there and computed at full
-//! fidelity. Measured with `examples/ch5_stiffness_probe` (4 lattices): mean μ = 0.17, 0.24,
+//! `FoldRule::Facing`), where every impact tried completes. The quick tier runs 4 angles × 3
+//! lattices (`shared::ch5::QUICK_PSI1`): enough to place a peak and fit Eq. 5.10, too few samples
+//! to resolve them (their entries declare `quick_inconclusive`). `psi1_at_mu_peak` is an argmax
+//! over the grid (`Outcome::discrete`): its interval is the bootstrap's central 95 %. Measured with `examples/ch5_stiffness_probe` (4 lattices): mean μ = 0.17, 0.24,
 //! 0.40, 0.34, 0.33, 0.33, 0.33 at Ψ₁ = 0.5, 1, 2, 3, 4.5, 6, 8, a peak near 2 rather than 3.
 //! Full fidelity (commit 4c437e73, 12 angles × 100 lattices): μ rises from 0.09 to 0.358 at Ψ₁ = 2 and 3
 //! and stays at 0.34–0.35 up to Ψ₁ = 10: `psi1_at_mu_peak` = 2 (reproduced, at the band's edge;
@@ -84,6 +85,7 @@ impl Reproduction for Case {
         };
         if let Some((x, _)) = c5::peak(&s.mu) {
             out.values.insert("psi1_at_mu_peak".into(), x);
+            out.discrete.insert("psi1_at_mu_peak".into());
         }
         let pts: Vec<(f64, f64, f64, f64)> = s
             .angles

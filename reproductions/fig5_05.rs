@@ -37,9 +37,10 @@
 //! wall) = √(2R d) at the smallest Ψ₁, d = R − the lowest centre height (`shared::ch5::contact_half_length`).
 //!
 //! **Resolution.** e at grazing incidence scatters strongly between samples (sd 0.9–1.4 at
-//! Ψ₁ ≥ 6 in the stiff reading, 0.5–0.8 in the bond-length reading), so a quantity
-//! is reported only when the standard errors of the means it is read from are ≤ [`SE_MAX`];
-//! otherwise it is `pending` with the measured standard error and the samples it would need.
+//! Ψ₁ ≥ 6 in the stiff reading, 0.5–0.8 in the bond-length reading). Every quantity is
+//! reported with the harness's bootstrap se over the samples; where the quick tier's few
+//! samples leave it straddling a band edge it reads *inconclusive* (its `quick_inconclusive`
+//! says so). No crossing of e = 1 is a failed claim: `psi1_cross_one` is then +∞ (*deviates*).
 //!
 //! **Integrator (economy `ch5_velocity_verlet`, commit edff248b, measured in the bond-length
 //! reading).** Velocity Verlet instead of Forest–Ruth at the same step, one force evaluation a
@@ -50,7 +51,7 @@
 //! pending.
 //!
 //! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 4 samples and 4.5, 6, 8 × 2 samples (≈ 2 s an impact,
-//! ≈ 35 s of CPU; no entry resolves, the test checks that the impacts complete);
+//! ≈ 35 s of CPU; its entries read what their bootstrap intervals support);
 //! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples, and 200, 300,
 //! 400 at Ψ₁ = 6, 8, 10 ([`full_samples`], from the measured spread) = 1800 impacts; the first
 //! 1200 took 2770 s of summed run time (commit 9bad7907, two processes on the 2 cores).
@@ -58,38 +59,18 @@
 //! **Reference data:** `reference-data/fig5_05.json`.
 
 use super::shared::ch5::{self as c5, Reading, HARD, SPEED};
-use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
+use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// The reading of the spring constants (`shared::ch5::Reading`): the stiff reading, as Figs 5.2,
 /// 5.4 and 5.7 (module doc, "Readings").
 const READING: Reading = Reading::Stiff;
 
-/// Largest standard error of a mean e that a reported quantity may rest on: half the
-/// narrowest band (e_spread_below_4, 0.15) rounded down.
+/// The standard error of a mean e that the full tier's sample counts aim at ([`full_samples`]):
+/// half the narrowest band (e_spread_below_4, 0.15) rounded down.
 const SE_MAX: f64 = 0.07;
 
 /// The case.
 pub struct Case;
-
-/// `Ok(())` if every point of `e` at an x in `xs` has a standard error ≤ [`SE_MAX`], else the
-/// reason for `pending`.
-fn resolved(e: &Series, xs: &[f64]) -> Result<(), String> {
-    let worst = e
-        .points
-        .iter()
-        .filter(|p| xs.contains(&p.x))
-        .map(|p| (p.x, p.se.unwrap_or(f64::INFINITY), p.n))
-        .max_by(|a, b| a.1.total_cmp(&b.1));
-    match worst {
-        Some((x, se, n)) if se > SE_MAX => {
-            let need = (n as f64 * (se / SE_MAX).powi(2)).ceil();
-            Err(format!(
-                "the standard error of the mean e at Ψ₁ = {x} is {se:.3} with {n} samples (> {SE_MAX}): about {need} samples per angle would resolve it (≈ 2 s an impact)"
-            ))
-        }
-        _ => Ok(()),
-    }
-}
 
 /// Lattice samples at Ψ₁ = `psi1` at full fidelity: the dissertation's 100 (Ch. 5.1), raised
 /// where the 100-sample run of commit 9bad7907 gave a standard error of the mean e above [`SE_MAX`] (the
@@ -161,13 +142,9 @@ impl Reproduction for Case {
             out.notes.push(c5::failure_note("hard wall", &t));
         }
         let m = c5::means(&e);
-        let put = |out: &mut Outcome, name: &str, value: f64, xs: &[f64], what: String| match resolved(&e, xs) {
-            Ok(()) => {
-                out.values.insert(name.into(), value);
-            }
-            Err(why) => {
-                out.pending.insert(name.into(), format!("measured {value:.3} ({what}), not resolved: {why}"));
-            }
+        let put = |out: &mut Outcome, name: &str, value: f64, _xs: &[f64], what: String| {
+            out.values.insert(name.into(), value);
+            out.notes.push(format!("{name} = {value:.3}: {what}"));
         };
         if let Some((x, y)) = c5::peak(&e) {
             put(&mut out, "e_max", y, &[x], format!("largest mean e, at Ψ₁ = {x}"));
@@ -197,10 +174,14 @@ impl Reproduction for Case {
                 put(&mut out, "psi1_cross_one", x, &xs, format!("interpolated between Ψ₁ = {} and {}", xs[0], xs[1]))
             }
             _ => {
+                // The claim fails: e never reaches 1 on the angles run.
                 let max = m.iter().map(|p| p.1).fold(f64::NAN, f64::max);
-                out.pending.insert(
-                    "psi1_cross_one".into(),
-                    format!("the mean e stays below 1 at every Ψ₁ run (largest mean {max:.3}): no crossing to locate"),
+                put(
+                    &mut out,
+                    "psi1_cross_one",
+                    f64::INFINITY,
+                    &[],
+                    format!("the mean e stays below 1 at every Ψ₁ run (largest mean {max:.3}): no crossing"),
                 );
             }
         }

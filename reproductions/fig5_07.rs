@@ -17,8 +17,8 @@
 //! (e_Eq5.5 − e_data)/e_data, with ν = 0.075.
 //!
 //! **Status.** The sweep runs in the stiff reading (`fig5_02`: the bond-length reading's soft-wall
-//! impacts blow up). The quick tier's two angles are too few for the comparison (`pending`); it is
-//! computed at full fidelity. Full fidelity (commit 4c437e73): the measured e_α falls from 0.59–0.67
+//! impacts blow up). The quick tier runs 4 angles × 3 lattices
+//! (`shared::ch5::QUICK_PSI1`), enough for the comparison. Full fidelity (commit 4c437e73): the measured e_α falls from 0.59–0.67
 //! (Ψ₁ ≤ 2) to 0.26 (Ψ₁ = 10) with ν = 0.075; Eq. 5.5 with it follows the simulated e within an
 //! rms relative difference of 6.6 % (4.9 % with our ν = 0.253): reproduced.
 //!

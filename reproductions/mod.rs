@@ -76,3 +76,37 @@ pub fn find(id: &str) -> Result<&'static dyn Reproduction, HarnessError> {
     let norm = normalize_id(id).ok_or_else(|| HarnessError::UnknownCase(id.into()))?;
     all().into_iter().find(|c| c.id() == norm).ok_or(HarnessError::UnknownCase(id.into()))
 }
+
+/// The cases whose full-fidelity cache is committed under `results/` (every run made by the
+/// current simulator or an equivalent one): `cargo test --release` re-reduces each of them from
+/// the cache, with no simulation, and checks every value and verdict against its committed
+/// full-tier snapshot (`tests/full_tier.rs`). A new case or reading joins this list once its
+/// full cache is complete. `wp_model_a` and `wp_model_b` run the same plan at both fidelities,
+/// so their quick test is their full one.
+pub const FULL_TIER_COMMITTED: &[&str] = &[
+    "fig2_02",
+    "fig2_03",
+    "fig2_04",
+    "fig2_05",
+    "fig2_06",
+    "fig2_07",
+    "fig2_08",
+    "fig2_09",
+    "fig2_10",
+    "fig3_02",
+    "fig4_03",
+    "fig4_05",
+    "fig4_06",
+    "fig4_07",
+    "fig5_02",
+    "fig5_04",
+    "fig5_05",
+    "fig5_06",
+    "fig5_07",
+    "fig6_01",
+    "fig6_02",
+    "fig6_03",
+    "stability_dt",
+    "wp_oblique",
+    "wp_resolution",
+];

@@ -1,19 +1,25 @@
-//! Every reproduction at quick fidelity (`reproductions/`, `reference-data/`): each band and
-//! predicate of its reference data must hold, except documented known deviations, which
-//! must still deviate (if one starts to reproduce, remove its `known_deviation`), and
-//! quantities the case declares pending (a missing dependency), which are reported.
-//! Fitted parameters and entry values are snapshotted (`tests/snapshots/`), rounded to what
-//! each band resolves; the reference is in the snapshot header. The snapshot is a change
-//! detector; the band check is the scientific pass/fail.
+//! Every reproduction at quick fidelity (`reproductions/`, `reference-data/`), judged by
+//! `harness::verdict::test_rule`: an entry without a declared deviation fails if it reads
+//! *deviates*, and may read *inconclusive* (or *not-run*) only where it declares
+//! `quick_inconclusive` with the reason; a declared deviation must still deviate (one that
+//! turns inconclusive or reproduced fails until the declaration is changed). The harness's
+//! `failed_runs` entry is judged the same way. Fitted parameters and entry values are
+//! snapshotted (`tests/snapshots/`), rounded to what each band and se resolve; the reference
+//! is in the snapshot header. The snapshot is a change detector; the verdict is the
+//! scientific pass/fail. `tests/full_tier.rs` does the same at full fidelity from the
+//! committed cache.
 //!
 //! The guard test fails when a reference JSON has no case, a case has no JSON, or a case
 //! has no `case!` line here.
 
 use restitution::harness::reference::{self, ReferenceData};
 use restitution::harness::stats::{round_resolved, round_sig};
+use restitution::harness::verdict::test_rule;
 use restitution::harness::{execute, Cache, Fidelity, RunConfig, Verdict};
 use restitution::reproductions;
 use serde_json::{json, Map, Value};
+
+mod common;
 
 /// Declares one test per case and the list the guard test checks.
 macro_rules! cases {
@@ -78,35 +84,22 @@ fn every_case_has_reference_data_and_a_test() {
     }
 }
 
-/// Snapshot value: fits and entry values, rounded to a tenth of the band (or of a one-sided
-/// bound; or the fit's standard error where no band names the fit).
+/// Snapshot value: fits and entry values, each rounded to what its band and se resolve
+/// (`common::resolution`; a fit without a band entry to its stderr).
 fn rounded(r: &restitution::harness::CaseResult) -> Value {
-    let band_res = |b: [Option<f64>; 2]| match b {
-        [Some(lo), Some(hi)] if hi > lo => Some((hi - lo) / 10.0),
-        _ => None,
-    };
     let mut fits = Map::new();
     for (name, f) in &r.fits {
         let res = r
             .entries
             .iter()
             .find(|e| e.check == format!("band on `{name}`"))
-            .and_then(|e| band_res(e.band))
+            .and_then(common::resolution)
             .unwrap_or(f.stderr);
         fits.insert(name.clone(), json!({ "value": round_resolved(f.value, res), "stderr": round_sig(f.stderr, 1) }));
     }
     let mut entries = Map::new();
     for e in &r.entries {
-        let value = e.value.map(|v| match (band_res(e.band), e.band) {
-            (Some(res), _) => round_resolved(v, res),
-            // A zero-width band (an exact count) is compared exactly.
-            (None, [Some(lo), Some(hi)]) if lo == hi => v,
-            // A one-sided bound (`all_below(1e-6)`): a tenth of the bound, so that round-off-level
-            // values (a Newton–damped difference of 1e-10) do not enter the snapshot.
-            (None, [None, Some(b)] | [Some(b), None]) if b != 0.0 => round_resolved(v, b.abs() / 10.0),
-            (None, _) => round_sig(v, 3),
-        });
-        entries.insert(e.name.clone(), json!({ "value": value, "verdict": e.verdict }));
+        entries.insert(e.name.clone(), json!({ "value": common::rounded_value(e), "verdict": e.verdict }));
     }
     json!({ "fits": fits, "entries": entries })
 }
@@ -116,36 +109,19 @@ fn check(id: &str) {
     let refdata = ReferenceData::load(&reference::default_dir(), id).unwrap();
     let cfg = RunConfig::new(Fidelity::Quick);
     let r = execute(case, &refdata, &cfg, &Cache::none(), &|_| {}).unwrap_or_else(|e| panic!("{e}"));
-    eprintln!("{id}: {} runs, {:.1} s run time, {:.1} s elapsed", r.total_runs, r.wall_s, r.elapsed_s);
-    let mut problems: Vec<String> = r.failures.iter().map(|(l, w)| format!("run {l} failed: {w}")).collect();
-    for e in &r.entries {
-        let shown = format!("{} = {:?} in {:?} ({}): {}", e.name, e.value, e.band, e.check, e.verdict);
-        match (&e.known_deviation, e.verdict) {
-            (Some(_), Verdict::Deviates) => eprintln!("known deviation, still deviating: {shown}"),
-            (Some(_), _) => {
-                problems.push(format!("known deviation no longer deviates, remove `known_deviation`: {shown}"))
-            }
-            (None, Verdict::Reproduced) => {}
-            (None, Verdict::NotRun) if e.pending => eprintln!("pending: {shown}: {}", e.detail),
-            (None, _) => problems.push(format!("{shown} {}", e.detail)),
-        }
+    eprintln!("{id}: {} runs, {:.1} s run time, {:.1} s elapsed: {}", r.total_runs, r.wall_s, r.elapsed_s, r.overall());
+    for (l, w) in &r.failures {
+        eprintln!("failed run {l}: {w}");
+    }
+    let evaluated = r.entries.iter().filter(|e| e.verdict != Verdict::NotRun).count();
+    let mut problems: Vec<String> = r.entries.iter().filter_map(|e| test_rule(e, Fidelity::Quick).err()).collect();
+    if evaluated <= 1 {
+        problems.push(format!("only {evaluated} entry is evaluated at quick fidelity: a case must evaluate its claims"));
     }
     assert!(problems.is_empty(), "{id} at quick fidelity:\n  {}", problems.join("\n  "));
     let mut settings = insta::Settings::clone_current();
     settings.set_description(format!("{id}: {} — {}", refdata.source, refdata.title));
-    let bands: Map<String, Value> = refdata
-        .entries
-        .iter()
-        .map(|(k, e)| {
-            let v = match (&e.band, &e.predicate) {
-                (Some(b), _) => json!({ "value": e.value, "band": b, "source": format!("{}, {}", e.source.chapter, e.source.locator) }),
-                (None, Some(p)) => json!({ "predicate": p, "series": e.series, "source": format!("{}, {}", e.source.chapter, e.source.locator) }),
-                _ => Value::Null,
-            };
-            (k.clone(), v)
-        })
-        .collect();
-    settings.set_info(&Value::Object(bands));
+    settings.set_info(&common::info(&refdata));
     settings.set_omit_expression(true);
     settings.bind(|| insta::assert_json_snapshot!(id, rounded(&r)));
 }

@@ -151,14 +151,33 @@ pub fn disk_inertia(runs: &[RunResult], prefix: &str) -> Vec<f64> {
         if seen.contains_key(&scene.seed) {
             continue;
         }
-        let mut rng = crate::initial::rng_for(crate::initial::sample_seed(scene.seed, 0));
-        let Ok(lat) = build_lattice(&scene.bodies[0].lattice, &mut rng) else { continue };
+        let Some(i) = lattice_inertia(&scene.bodies[0].lattice, scene.seed) else { continue };
+        seen.insert(scene.seed, i);
+    }
+    seen.into_values().collect()
+}
+
+/// I/(M R²) of the lattice `lattice` drawn with scene seed `seed`, computed once per process
+/// for each (lattice, seed): it depends on nothing else, and the bootstrap's replicates reduce
+/// the same runs 200 times.
+fn lattice_inertia(lattice: &crate::scene::spec::LatticeSpec, seed: u64) -> Option<f64> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static MEMO: OnceLock<Mutex<HashMap<(String, u64), Option<f64>>>> = OnceLock::new();
+    let key = (serde_json::to_string(lattice).expect("lattices serialise"), seed);
+    let memo = MEMO.get_or_init(Default::default);
+    if let Some(v) = memo.lock().expect("memo lock").get(&key) {
+        return *v;
+    }
+    let mut rng = crate::initial::rng_for(crate::initial::sample_seed(seed, 0));
+    let v = build_lattice(lattice, &mut rng).ok().map(|lat| {
         let n = lat.points.len() as f64;
         let (cx, cy) = lat.points.iter().fold((0.0, 0.0), |(a, b), p| (a + p[0] / n, b + p[1] / n));
         let i: f64 = lat.points.iter().map(|p| (p[0] - cx).powi(2) + (p[1] - cy).powi(2)).sum();
-        seen.insert(scene.seed, i / n);
-    }
-    seen.into_values().collect()
+        i / n
+    });
+    memo.lock().expect("memo lock").insert(key, v);
+    v
 }
 
 /// The disk centre's x at the first and last contact of a run: x_s = x0 + v_x t_start (free

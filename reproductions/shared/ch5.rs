@@ -121,21 +121,24 @@ pub fn run_in(
     RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
 }
 
-/// Ψ₁ of the quick stiff-reading sweep: two points on Fig. 5.2's rise (full fidelity, 100 lattices:
-/// mean e = 0.654 ± 0.004 at 0.5, 0.913 ± 0.011 at 4.5).
-pub const QUICK_PSI1: [f64; 2] = [0.5, 4.5];
+/// Ψ₁ of the quick stiff-reading sweep: enough angles for every reduction of Figs 5.2, 5.4
+/// and 5.7 ([`MIN_ANGLES`], and the 4 parameters' worth of Eq. 5.10's fit): both ends of Fig.
+/// 5.2's rise (full fidelity, 100 lattices: mean e = 0.654 ± 0.004 at 0.5, 0.913 ± 0.011 at 4.5),
+/// the μ plateau's start (2) and the largest angle of the full sweep (10).
+pub const QUICK_PSI1: [f64; 4] = [0.5, 2.0, 4.5, 10.0];
 
 /// Label prefix of the stiff-reading soft-wall sweep of Figs 5.2, 5.4 and 5.7.
 pub const STIFF: &str = "stiff";
 
 /// The soft-wall sweep of Figs 5.2, 5.4 and 5.7 (pool `ch5`) in the stiff reading, |v(0)| = 0.1 c:
-/// quick [`QUICK_PSI1`] × 2 lattices, full [`FULL_PSI1`] × 100 (the dissertation's count).
+/// quick [`QUICK_PSI1`] × 3 lattices (the fewest from which a bootstrap se means something),
+/// full [`FULL_PSI1`] × 100 (the dissertation's count).
 pub fn stiff_plan(cfg: &RunConfig) -> Vec<RunSpec> {
     let psi: &[f64] = match cfg.fidelity {
         Fidelity::Quick => &QUICK_PSI1,
         Fidelity::Full => &FULL_PSI1,
     };
-    let n = super::samples(cfg, 2, 100);
+    let n = super::samples(cfg, 3, 100);
     psi.iter()
         .flat_map(|&p| (0..n).map(move |k| (p, k)))
         .map(|(p, k)| run_in(Reading::Stiff, STIFF, (SOFT, p, SPEED), POINTS, k, cfg))
@@ -234,7 +237,7 @@ pub fn sweep(runs: &[RunResult], prefix: &str) -> Result<Sweep, String> {
             return Err(format!("no `{prefix}` runs at this fidelity"));
         }
         return Err(format!(
-            "only {} angles have ≥ {MIN_RUNS_PER_ANGLE} successful runs (need {MIN_ANGLES}: the quick tier runs 2 angles, the full tier 12); {}",
+            "only {} angles have ≥ {MIN_RUNS_PER_ANGLE} successful runs (need {MIN_ANGLES}: the quick tier runs 4 angles, the full tier 12); {}",
             angles.len(),
             failure_note("the sweep", &t)
         ));

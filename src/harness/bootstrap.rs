@@ -104,26 +104,30 @@ impl<'a> Resampler<'a> {
     /// (π drawn with replacement). Where that run does not exist (a sample index used at some x
     /// only) the run keeps its own result.
     pub fn replicate(&self, seed: u64, b: usize) -> Vec<RunResult> {
+        let mut buf = self.runs.to_vec();
+        self.fill(seed, b, &mut buf);
+        buf
+    }
+
+    /// [`Resampler::replicate`] into `buf`, a copy of the runs (from an earlier call or
+    /// `runs.to_vec()`): only the results move, so the specs (scenes) are cloned once per
+    /// buffer, not once per replicate.
+    pub fn fill(&self, seed: u64, b: usize, buf: &mut [RunResult]) {
         let mut rng = SplitMix64::new(seed ^ (b as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
         let pi: Vec<usize> = (0..self.units.len()).map(|_| rng.below(self.units.len())).collect();
+        for (i, (out, slot)) in buf.iter_mut().zip(&self.slot).enumerate() {
+            let j = slot.and_then(|(g, u)| self.at.get(&(g, pi[u])).copied()).unwrap_or(i);
+            let source = &self.runs[j];
+            out.result.clone_from(&source.result);
+            out.arrays.clone_from(&source.arrays);
+            out.wall_s = source.wall_s;
+            out.cached = source.cached;
+        }
+    }
+
+    /// The runs being resampled.
+    pub fn runs(&self) -> &[RunResult] {
         self.runs
-            .iter()
-            .zip(&self.slot)
-            .map(|(r, slot)| {
-                let source = slot.and_then(|(g, u)| self.at.get(&(g, pi[u])).copied()).map_or(r, |j| &self.runs[j]);
-                if std::ptr::eq(source, r) {
-                    r.clone()
-                } else {
-                    RunResult {
-                        spec: r.spec.clone(),
-                        result: source.result.clone(),
-                        arrays: source.arrays.clone(),
-                        wall_s: source.wall_s,
-                        cached: source.cached,
-                    }
-                }
-            })
-            .collect()
     }
 }
 

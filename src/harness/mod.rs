@@ -673,7 +673,13 @@ pub fn execute_plan(
             let seed = bootstrap::seed_of(case.id()) ^ cfg.seed;
             (0..bootstrap::REPLICATES)
                 .into_par_iter()
-                .map(|b| case.reduce(cfg, &rs.replicate(seed, b)).ok())
+                .map_init(
+                    || rs.runs().to_vec(),
+                    |buf, b| {
+                        rs.fill(seed, b, buf);
+                        case.reduce(cfg, buf).ok()
+                    },
+                )
                 .collect()
         }
         _ => Vec::new(),

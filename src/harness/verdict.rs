@@ -263,6 +263,43 @@ pub fn evaluate(reference: &ReferenceData, outcome: &Outcome, replicates: Option
         .collect()
 }
 
+/// The tests' rule for one entry at `fidelity`, or why it fails:
+///
+/// * an entry with a declared deviation (at this fidelity) must read *deviates*; one that turns
+///   *inconclusive* or *reproduced* fails until the declaration is changed;
+/// * otherwise *deviates* fails; *inconclusive* and *not-run* fail at quick fidelity unless the
+///   entry declares `quick_inconclusive` (its reason); at full fidelity *inconclusive* is a
+///   result (with the samples that would resolve it) and *not-run* fails.
+pub fn test_rule(e: &EntryResult, fidelity: super::Fidelity) -> Result<(), String> {
+    let shown = || {
+        format!(
+            "{} = {} ± {} in {} ({}): {}{}",
+            e.name,
+            fmt_num(e.value),
+            fmt_num(e.se),
+            fmt_band(e.band),
+            e.check,
+            e.verdict,
+            if e.detail.is_empty() { String::new() } else { format!(" [{}]", e.detail) }
+        )
+    };
+    match (&e.known_deviation, e.verdict) {
+        (Some(_), Verdict::Deviates) => Ok(()),
+        (Some(_), _) => Err(format!("declared deviation no longer deviates (change its `known_deviation`): {}", shown())),
+        (None, Verdict::Reproduced) => Ok(()),
+        (None, Verdict::Inconclusive | Verdict::NotRun)
+            if fidelity == super::Fidelity::Quick && e.quick_inconclusive.is_some() =>
+        {
+            Ok(())
+        }
+        (None, Verdict::Inconclusive) if fidelity == super::Fidelity::Full => Ok(()),
+        (None, Verdict::Inconclusive | Verdict::NotRun) if fidelity == super::Fidelity::Quick => {
+            Err(format!("{} (declare `quick_inconclusive` with the reason, or resolve it)", shown()))
+        }
+        (None, _) => Err(shown()),
+    }
+}
+
 /// Formats a number for tables: integers below 10⁹ exactly (point counts), otherwise 4
 /// significant figures; `−` for none.
 pub fn fmt_num(v: Option<f64>) -> String {

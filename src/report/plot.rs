@@ -1,10 +1,15 @@
-//! SVG plots of a case's outcome (plotters, SVG backend only): every series as points
-//! with standard-error bars, every curve as a line.
+//! SVG plots of a case's outcome (plotters, SVG backend only): every series as a line through
+//! its points with a marker at each and ± 1 se error bars where the points have an se; every
+//! curve as a line without markers, or as dots where the curve is a scatter or a set of
+//! positions ([`crate::harness::Curve::dots`]). The legend sits in its own panel to the right
+//! of the data area, so it never covers data.
 
-use crate::harness::{HarnessError, Outcome};
+use crate::harness::{HarnessError, Outcome, Series};
 use plotters::coord::combinators::{BindKeyPoints, IntoLogRange};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
 /// Matplotlib's tab10 palette: ten distinguishable colours before any repeats.
@@ -20,6 +25,14 @@ const COLOURS: [RGBColor; 10] = [
     RGBColor(127, 127, 127),
     RGBColor(188, 189, 34),
 ];
+
+/// Marker shapes, cycled with the colours (circle, square, triangle, diamond, cross).
+const SHAPES: usize = 5;
+
+/// Legend text size (px), line height (px), and the characters of a legend line before it wraps.
+const LEGEND_FONT: u32 = 13;
+const LEGEND_LINE: i32 = 17;
+const LEGEND_CHARS: usize = 32;
 
 /// A tick label with at most 4 significant figures and never "-0".
 pub fn tick(v: f64) -> String {
@@ -48,56 +61,158 @@ pub fn tick_log(v: f64) -> String {
 }
 
 /// The series the plot draws: those named in `plot.series`, or all.
-fn drawn(outcome: &Outcome) -> impl Iterator<Item = &crate::harness::Series> {
+fn drawn(outcome: &Outcome) -> impl Iterator<Item = &Series> {
     let only = &outcome.plot.series;
     outcome.series.iter().filter(move |s| only.is_empty() || only.contains(&s.name))
 }
 
-fn bounds(outcome: &Outcome) -> Option<((f64, f64), (f64, f64))> {
+/// Whether `(x, y)` can be placed on the axes (finite, and positive on a log axis).
+fn placeable(x: f64, y: f64, log_x: bool, log_y: bool) -> bool {
+    x.is_finite() && y.is_finite() && (!log_x || x > 0.0) && (!log_y || y > 0.0)
+}
+
+/// The data's extent, error bars included (on a log axis only positive values count, and a bar
+/// that reaches zero or below counts by its mean).
+fn bounds(outcome: &Outcome, log_x: bool, log_y: bool) -> Option<((f64, f64), (f64, f64))> {
     let mut xs = vec![];
     let mut ys = vec![];
+    let mut add = |x: f64, y: f64| {
+        if placeable(x, y, log_x, log_y) {
+            xs.push(x);
+            ys.push(y);
+        }
+    };
     for s in drawn(outcome) {
         for p in &s.points {
-            xs.push(p.x);
-            let e = p.se.unwrap_or(0.0);
-            ys.push(p.mean - e);
-            ys.push(p.mean + e);
+            let e = p.se.filter(|e| e.is_finite()).unwrap_or(0.0);
+            add(p.x, p.mean);
+            add(p.x, p.mean + e);
+            add(p.x, p.mean - e);
         }
     }
     for c in &outcome.curves {
-        xs.extend(&c.x);
-        ys.extend(&c.y);
+        for (x, y) in c.x.iter().zip(&c.y) {
+            add(*x, *y);
+        }
     }
-    let fin = |v: &Vec<f64>| {
-        let (lo, hi) = v
-            .iter()
-            .filter(|x| x.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let span = |v: &[f64]| {
+        let (lo, hi) = v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
         (lo <= hi).then_some((lo, hi))
     };
-    Some((fin(&xs)?, fin(&ys)?))
+    Some((span(&xs)?, span(&ys)?))
 }
 
-/// Tick positions 1, 2, 5 × 10^k inside `[lo, hi]` (lo > 0), so that a log axis
-/// spanning less than a decade still carries labels.
+/// Tick positions on a log axis over `[lo, hi]` (lo > 0): 1, 2, 5 × 10^k over up to three
+/// decades, 10^k over up to eight, every n-th decade beyond; 1 … 9 × 10^k where that leaves
+/// fewer than three ticks.
 fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let mut t = vec![];
-    let mut decade = 10f64.powf(lo.log10().floor());
-    while decade <= hi {
-        for m in [1.0, 2.0, 5.0] {
-            let v = m * decade;
-            if v >= lo && v <= hi {
-                t.push(v);
+    let decades = (hi / lo).log10();
+    let pick = |mantissas: &[f64], every: i32| {
+        let mut t = vec![];
+        let mut k = lo.log10().floor() as i32;
+        while 10f64.powi(k) <= hi {
+            if k.rem_euclid(every) == 0 {
+                for m in mantissas {
+                    let v = m * 10f64.powi(k);
+                    if v >= lo && v <= hi {
+                        t.push(v);
+                    }
+                }
             }
+            k += 1;
         }
-        decade *= 10.0;
+        t
+    };
+    let t = if decades <= 3.0 {
+        pick(&[1.0, 2.0, 5.0], 1)
+    } else if decades <= 8.0 {
+        pick(&[1.0], 1)
+    } else {
+        pick(&[1.0], (decades / 8.0).ceil() as i32)
+    };
+    if t.len() >= 3 {
+        t
+    } else {
+        pick(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0], 1)
     }
-    t
+}
+
+/// What one legend line stands for.
+#[derive(Clone, Copy)]
+enum Glyph {
+    /// A series: a line with a marker of this shape.
+    Series(usize),
+    /// A curve drawn as a line.
+    Line,
+    /// A curve drawn as dots.
+    Dots,
+}
+
+/// A legend entry: its text (wrapped into lines), colour and glyph.
+struct LegendEntry {
+    lines: Vec<String>,
+    colour: RGBColor,
+    glyph: Glyph,
+}
+
+/// `text` in lines of at most [`LEGEND_CHARS`] characters, broken at spaces; at most two lines,
+/// the second cut with `…`.
+fn wrap(text: &str) -> Vec<String> {
+    let mut lines: Vec<String> = vec![];
+    let mut cur = String::new();
+    for word in text.split(' ') {
+        let len = cur.chars().count() + word.chars().count() + usize::from(!cur.is_empty());
+        if !cur.is_empty() && len > LEGEND_CHARS {
+            lines.push(std::mem::take(&mut cur));
+        }
+        if !cur.is_empty() {
+            cur.push(' ');
+        }
+        cur.push_str(word);
+    }
+    lines.push(cur);
+    if lines.len() > 2 {
+        let rest = lines[1..].join(" ");
+        lines.truncate(1);
+        lines.push(rest);
+    }
+    for l in &mut lines {
+        if l.chars().count() > LEGEND_CHARS + 6 {
+            *l = l.chars().take(LEGEND_CHARS + 5).collect::<String>() + "…";
+        }
+    }
+    lines
+}
+
+fn legend_entries(outcome: &Outcome) -> Vec<LegendEntry> {
+    let mut out: Vec<LegendEntry> = drawn(outcome)
+        .enumerate()
+        .map(|(k, s)| LegendEntry { lines: wrap(&s.name), colour: colour(k), glyph: Glyph::Series(shape(k)) })
+        .collect();
+    let n = out.len();
+    for (k, c) in outcome.curves.iter().enumerate() {
+        let glyph = if c.dots { Glyph::Dots } else { Glyph::Line };
+        out.push(LegendEntry { lines: wrap(&c.name), colour: colour(n + k), glyph });
+    }
+    out
+}
+
+fn colour(k: usize) -> RGBColor {
+    COLOURS[k % COLOURS.len()]
+}
+
+/// The marker shape of series `k`: cycled with the colours, shifted once per round of
+/// colours so that no colour–shape pair repeats within fifty series.
+fn shape(k: usize) -> usize {
+    (k + k / COLOURS.len()) % SHAPES
 }
 
 /// Draws `outcome` into the SVG file `path`; `false` if there is nothing to draw.
 pub fn draw(path: &Path, title: &str, outcome: &Outcome) -> Result<bool, HarnessError> {
-    let Some(((mut x0, mut x1), (mut y0, mut y1))) = bounds(outcome) else { return Ok(false) };
+    let (want_log_x, want_log_y) = (outcome.plot.log_x, outcome.plot.log_y);
+    let Some(((mut x0, mut x1), (mut y0, mut y1))) = bounds(outcome, want_log_x, want_log_y) else {
+        return Ok(false);
+    };
     if outcome.plot.square {
         // One scale on both axes: widen the narrower range about its centre.
         let half = 0.5 * (x1 - x0).max(y1 - y0);
@@ -105,23 +220,31 @@ pub fn draw(path: &Path, title: &str, outcome: &Outcome) -> Result<bool, Harness
         (x0, x1, y0, y1) = (cx - half, cx + half, cy - half, cy + half);
     }
     let io = |e: String| HarnessError::Io { path: path.into(), reason: e };
-    let log_x = outcome.plot.log_x && x0 > 0.0;
-    let log_y = outcome.plot.log_y && y0 > 0.0;
-    let mut svg = String::new();
-    let size = if outcome.plot.square { (600, 600) } else { (720, 480) };
+    let log_x = want_log_x && x0 > 0.0;
+    let log_y = want_log_y && y0 > 0.0;
+    let legend = legend_entries(outcome);
+    let plot = if outcome.plot.square { (600, 600) } else { (720, 480) };
+    let widest = legend.iter().flat_map(|e| &e.lines).map(|l| l.chars().count()).max().unwrap_or(0);
+    let legend_w = if legend.is_empty() { 0 } else { 52 + (widest as f64 * 0.6 * LEGEND_FONT as f64).ceil() as u32 };
+    let legend_h = 40 + legend.iter().map(|e| e.lines.len() as i32 * LEGEND_LINE + 4).sum::<i32>().max(0) as u32;
+    let size = (plot.0 + legend_w, plot.1.max(legend_h));
     let lin = |lo: f64, hi: f64, f: f64| {
-        let pad = f * (hi - lo).max(1e-12 * hi.abs().max(1.0));
+        let span = hi - lo;
+        let pad = if span <= 1e-12 * hi.abs().max(1.0) { 0.1 * hi.abs().max(1e-12) } else { f * span };
         (lo - pad)..(hi + pad)
     };
     let logr = |lo: f64, hi: f64| {
         let (lo, hi) = (lo / 1.25, hi * 1.25);
         (lo..hi).log_scale().with_key_points(log_ticks(lo, hi))
     };
+    let floor_y = if log_y { y0 / 1.25 } else { f64::NEG_INFINITY };
+    let frame = Frame { size, plot, title, outcome, legend: &legend, log_x, log_y, floor_y };
+    let mut svg = String::new();
     let res = match (log_x, log_y) {
-        (true, true) => render(&mut svg, size, title, outcome, logr(x0, x1), logr(y0, y1)),
-        (true, false) => render(&mut svg, size, title, outcome, logr(x0, x1), lin(y0, y1, 0.08)),
-        (false, true) => render(&mut svg, size, title, outcome, lin(x0, x1, 0.05), logr(y0, y1)),
-        (false, false) => render(&mut svg, size, title, outcome, lin(x0, x1, 0.05), lin(y0, y1, 0.08)),
+        (true, true) => render(&mut svg, &frame, logr(x0, x1), logr(y0, y1)),
+        (true, false) => render(&mut svg, &frame, logr(x0, x1), lin(y0, y1, 0.06)),
+        (false, true) => render(&mut svg, &frame, lin(x0, x1, 0.04), logr(y0, y1)),
+        (false, false) => render(&mut svg, &frame, lin(x0, x1, 0.04), lin(y0, y1, 0.06)),
     };
     res.map_err(io)?;
     // Rendered to memory, then written atomically: an interrupted report leaves no half figure.
@@ -129,22 +252,68 @@ pub fn draw(path: &Path, title: &str, outcome: &Outcome) -> Result<bool, Harness
     Ok(true)
 }
 
-fn render<X, Y>(svg: &mut String, size: (u32, u32), title: &str, outcome: &Outcome, xr: X, yr: Y) -> Result<(), String>
+/// Everything [`render`] needs besides the axes' ranges.
+struct Frame<'a> {
+    size: (u32, u32),
+    plot: (u32, u32),
+    title: &'a str,
+    outcome: &'a Outcome,
+    legend: &'a [LegendEntry],
+    log_x: bool,
+    log_y: bool,
+    /// The lowest value a bar may reach (the bottom of a log axis).
+    floor_y: f64,
+}
+
+/// Binds `$m` to a function from a position to a marker of `$shape` (backend-pixel offsets
+/// around the position), then evaluates `$body`: one expansion per shape, since each shape is
+/// its own element type.
+macro_rules! with_marker {
+    ($shape:expr, $style:expr, |$m:ident| $body:expr) => {{
+        let st: ShapeStyle = $style;
+        match $shape % SHAPES {
+            0 => {
+                let $m = |p| EmptyElement::at(p) + Circle::new((0, 0), 4, st);
+                $body
+            }
+            1 => {
+                let $m = |p| EmptyElement::at(p) + Rectangle::new([(-3, -3), (4, 4)], st);
+                $body
+            }
+            2 => {
+                let $m = |p| EmptyElement::at(p) + TriangleMarker::new((0, 0), 5, st);
+                $body
+            }
+            3 => {
+                let $m = |p| EmptyElement::at(p) + Polygon::new(vec![(0, -5), (5, 0), (0, 5), (-5, 0)], st);
+                $body
+            }
+            _ => {
+                let $m = |p| EmptyElement::at(p) + Cross::new((0, 0), 4, st.stroke_width(2));
+                $body
+            }
+        }
+    }};
+}
+
+fn render<X, Y>(svg: &mut String, f: &Frame, xr: X, yr: Y) -> Result<(), String>
 where
     X: AsRangedCoord<Value = f64>,
     X::CoordDescType: ValueFormatter<f64>,
     Y: AsRangedCoord<Value = f64>,
     Y::CoordDescType: ValueFormatter<f64>,
 {
-    let (log_x, log_y) = (outcome.plot.log_x, outcome.plot.log_y);
-    let root = SVGBackend::with_string(svg, size).into_drawing_area();
+    let (log_x, log_y, outcome) = (f.log_x, f.log_y, f.outcome);
     let e = |x: &dyn std::fmt::Debug| format!("{x:?}");
+    let root = SVGBackend::with_string(svg, f.size).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(&x))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
+    let (plot_area, legend_area) = root.split_horizontally(f.plot.0);
+    let (plot_area, _) = plot_area.split_vertically(f.plot.1);
+    let mut chart = ChartBuilder::on(&plot_area)
+        .caption(f.title, ("sans-serif", 17))
         .margin(12)
         .x_label_area_size(44)
-        .y_label_area_size(64)
+        .y_label_area_size(72)
         .build_cartesian_2d(xr, yr)
         .map_err(|x| e(&x))?;
     chart
@@ -153,56 +322,82 @@ where
         .y_desc(outcome.plot.y_label.as_str())
         .x_label_formatter(&|v| if log_x { tick_log(*v) } else { tick(*v) })
         .y_label_formatter(&|v| if log_y { tick_log(*v) } else { tick(*v) })
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .bold_line_style(BLACK.mix(0.08))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|x| e(&x))?;
     let n_drawn = drawn(outcome).count();
-    for (k, s) in drawn(outcome).enumerate() {
-        let c = COLOURS[k % COLOURS.len()];
-        chart
-            .draw_series(s.points.iter().map(|p| Circle::new((p.x, p.mean), 4, c.filled())))
-            .map_err(|x| e(&x))?
-            .label(s.name.as_str())
-            .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
-        // Standard-error bars (plotters' ErrorBar needs a feature we do not enable).
-        chart
-            .draw_series(
-                s.points
-                    .iter()
-                    .filter_map(|p| p.se)
-                    .zip(s.points.iter().filter(|p| p.se.is_some()))
-                    .map(|(se, p)| PathElement::new(vec![(p.x, p.mean - se), (p.x, p.mean + se)], c.stroke_width(2))),
-            )
-            .map_err(|x| e(&x))?;
-    }
+    // Curves first, under the data.
     for (k, cv) in outcome.curves.iter().enumerate() {
-        let c = COLOURS[(k + n_drawn) % COLOURS.len()];
-        let xy = cv.x.iter().copied().zip(cv.y.iter().copied());
+        let c = colour(k + n_drawn);
+        let xy: Vec<(f64, f64)> =
+            cv.x.iter().copied().zip(cv.y.iter().copied()).filter(|&(x, y)| placeable(x, y, log_x, log_y)).collect();
         if cv.dots {
-            chart
-                .draw_series(xy.map(|p| Circle::new(p, 2, c.filled())))
-                .map_err(|x| e(&x))?
-                .label(cv.name.as_str())
-                .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+            chart.draw_series(xy.iter().map(|&p| Circle::new(p, 2, c.filled()))).map_err(|x| e(&x))?;
         } else {
-            chart
-                .draw_series(LineSeries::new(xy, c.stroke_width(2)))
-                .map_err(|x| e(&x))?
-                .label(cv.name.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            chart.draw_series(LineSeries::new(xy, c.stroke_width(2))).map_err(|x| e(&x))?;
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(|x| e(&x))?;
+    for (k, s) in drawn(outcome).enumerate() {
+        let c = colour(k);
+        let pts: Vec<(f64, f64)> =
+            s.points.iter().map(|p| (p.x, p.mean)).filter(|&(x, y)| placeable(x, y, log_x, log_y)).collect();
+        chart.draw_series(LineSeries::new(pts.iter().copied(), c.mix(0.8).stroke_width(1))).map_err(|x| e(&x))?;
+        // ± 1 se bars with caps (plotters' ErrorBar needs a feature we do not enable).
+        let bars: Vec<(f64, f64, f64)> = s
+            .points
+            .iter()
+            .filter(|p| placeable(p.x, p.mean, log_x, log_y))
+            .filter_map(|p| p.se.filter(|se| *se > 0.0 && se.is_finite()).map(|se| (p.x, p.mean, se)))
+            .map(|(x, m, se)| (x, (m - se).max(f.floor_y), m + se))
+            .collect();
+        let bar = c.stroke_width(1);
+        chart
+            .draw_series(bars.iter().map(|&(x, lo, hi)| PathElement::new(vec![(x, lo), (x, hi)], bar)))
+            .map_err(|x| e(&x))?;
+        for end in [1, 2] {
+            chart
+                .draw_series(bars.iter().map(|&(x, lo, hi)| {
+                    EmptyElement::at((x, if end == 1 { lo } else { hi })) + PathElement::new(vec![(-3, 0), (3, 0)], bar)
+                }))
+                .map_err(|x| e(&x))?;
+        }
+        with_marker!(shape(k), c.filled(), |m| chart.draw_series(pts.iter().map(|&p| m(p))).map(|_| ()))
+            .map_err(|x| e(&x))?;
+    }
+    draw_legend(&legend_area, f.legend).map_err(|x| e(&x))?;
     root.present().map_err(|x| e(&x))?;
+    Ok(())
+}
+
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let text = TextStyle::from(("sans-serif", LEGEND_FONT).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    let mut y = 44;
+    for en in entries {
+        let c = en.colour;
+        let (x0, x1) = (6, 30);
+        match en.glyph {
+            Glyph::Series(shape) => {
+                area.draw(&PathElement::new(vec![(x0, y), (x1, y)], c.mix(0.8).stroke_width(1)))?;
+                with_marker!(shape, c.filled(), |m| area.draw(&m(((x0 + x1) / 2, y))))?;
+            }
+            Glyph::Line => area.draw(&PathElement::new(vec![(x0, y), (x1, y)], c.stroke_width(2)))?,
+            Glyph::Dots => {
+                for x in [x0 + 4, (x0 + x1) / 2, x1 - 4] {
+                    area.draw(&Circle::new((x, y), 2, c.filled()))?;
+                }
+            }
+        }
+        for (i, line) in en.lines.iter().enumerate() {
+            area.draw(&Text::new(line.clone(), (x1 + 8, y + i as i32 * LEGEND_LINE), text.clone()))?;
+        }
+        y += en.lines.len() as i32 * LEGEND_LINE + 4;
+    }
     Ok(())
 }
 
@@ -224,5 +419,45 @@ mod tests {
         assert_eq!(tick_log(2.5e-7), "2.5e-7");
         assert_eq!(tick_log(0.05), "0.05");
         assert_eq!(tick_log(2e6), "2e6");
+    }
+
+    #[test]
+    fn log_ticks_thin_out_over_many_decades() {
+        assert_eq!(log_ticks(0.9, 11.0), vec![1.0, 2.0, 5.0, 10.0]);
+        assert_eq!(log_ticks(1e-14, 1e-3).len(), 12);
+        assert!(log_ticks(1e-20, 1.0).len() <= 11);
+        assert_eq!(log_ticks(1.1, 1.9).len(), 0, "no 1 … 9 inside");
+        assert_eq!(log_ticks(1.5, 4.5), vec![2.0, 3.0, 4.0]);
+    }
+
+    #[test]
+    fn legend_lines_wrap_at_spaces() {
+        assert_eq!(wrap("beta rough"), vec!["beta rough"]);
+        let w = wrap("Eq 4.3 (Walton) with the fitted parameters, e = 0.70, μ0 = 0.16, β0 = -0.33");
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert!(w.iter().all(|l| l.chars().count() <= LEGEND_CHARS + 6), "{w:?}");
+    }
+
+    #[test]
+    fn a_plot_has_lines_error_bars_and_its_legend_beside_the_data() {
+        use crate::harness::{Curve, Point};
+        let mut o = Outcome::default();
+        let pt = |x: f64, mean: f64| Point { x, n: 4, mean, sd: Some(0.2), se: Some(0.1) };
+        o.series = vec![Series { name: "e rough".into(), quantity: "e".into(), points: vec![pt(1.0, 0.5), pt(2.0, 0.7)] }];
+        o.curves = vec![Curve::line("theory", vec![0.0, 3.0], vec![0.4, 0.8])];
+        let dir = std::env::temp_dir().join(format!("restitution-plot-{}", std::process::id()));
+        let path = dir.join("t.svg");
+        assert!(draw(&path, "t", &o).unwrap());
+        let svg = std::fs::read_to_string(&path).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        assert!(svg.contains("<polyline"), "series and curves are lines");
+        // The legend's text starts right of the 720 px data panel.
+        let x_of = |label: &str| {
+            let at = svg.find(&format!(">{label}<")).expect("legend text");
+            let tag = &svg[svg[..at].rfind("<text").unwrap()..at];
+            let x = tag.split("x=\"").nth(1).unwrap().split('"').next().unwrap();
+            x.parse::<f64>().unwrap()
+        };
+        assert!(x_of("e rough") > 720.0 && x_of("theory") > 720.0);
     }
 }
