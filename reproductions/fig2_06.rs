@@ -31,8 +31,8 @@
 //!   scale of Fig. 2.2's variation;
 //! * `shift_z_max_fast`: the z test at v_i ≥ 0.05 c ("for large impact velocity ... we do
 //!   not observe any definite temperature effect in model B");
-//! * `mean_e_slowest_minus_2se`: ⟨e⟩ − 2 se ≤ 1 at the slowest speed ("... though the
-//!   average is less than 1").
+//! * `mean_e_slowest`: ⟨e⟩ ≤ 1 at the slowest speed, as printed ("... though the average is
+//!   less than 1"), judged by the verdict rule (⟨e⟩ ± 2 se against 1).
 //!
 //! The first-order perturbative estimate of `fig2_07` (each sample's energy transfer is
 //! the T = 0 transfer plus a term odd in the Gibbs amplitudes) predicts no shift at first
@@ -154,7 +154,6 @@ pub(crate) fn common(ens: &[Ensemble], runs: &[RunResult], out: &mut Outcome) {
         // ~95 % interval (e_0 is within 10⁻⁵ of 1 there, so ⟨e⟩ itself can land on either side).
         if let Some(p) = Point::reduce(s.v, &s.e) {
             out.values.insert("mean_e_slowest".into(), p.mean);
-            out.values.insert("mean_e_slowest_minus_2se".into(), p.mean - 2.0 * p.se.unwrap_or(f64::NAN));
         }
     }
     for s in ens {

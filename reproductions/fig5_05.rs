@@ -65,17 +65,14 @@ use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, Ru
 /// 5.4 and 5.7 (module doc, "Readings").
 const READING: Reading = Reading::Stiff;
 
-/// The standard error of a mean e that the full tier's sample counts aim at ([`full_samples`]):
-/// half the narrowest band (e_spread_below_4, 0.15) rounded down.
-const SE_MAX: f64 = 0.07;
 
 /// The case.
 pub struct Case;
 
 /// Lattice samples at Ψ₁ = `psi1` at full fidelity: the dissertation's 100 (Ch. 5.1), raised
-/// where the 100-sample run of commit 9bad7907 gave a standard error of the mean e above [`SE_MAX`] (the
+/// where the 100-sample run of commit 9bad7907 gave a standard error of the mean e above 0.07, half the narrowest band (e_spread_below_4, 0.15) rounded down (the
 /// sample count is chosen from the measured spread to meet the band): the lattice-to-lattice
-/// sd was 0.88, 1.13, 1.38 at Ψ₁ = 6, 8, 10, so (sd/SE_MAX)² = 157, 258, 388 samples, rounded
+/// sd was 0.88, 1.13, 1.38 at Ψ₁ = 6, 8, 10, so (sd/0.07)² = 157, 258, 388 samples, rounded
 /// up to the hundred. Below Ψ₁ = 6 the se was ≤ 0.063 with 100.
 fn full_samples(psi1: f64) -> usize {
     match psi1 {

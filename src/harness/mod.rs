@@ -749,6 +749,61 @@ fn with_failure_entry(reference: &ReferenceData, bound: &FailureBound) -> Refere
 mod tests {
     use super::*;
 
+    fn case_with(verdicts: &[(Verdict, bool)]) -> CaseResult {
+        let entries = verdicts
+            .iter()
+            .enumerate()
+            .map(|(i, &(verdict, declared))| EntryResult {
+                name: format!("e{i}"),
+                check: String::new(),
+                reference: None,
+                value: Some(1.0),
+                se: Some(0.0),
+                se_from: "deterministic".into(),
+                interval: Some([1.0, 1.0]),
+                band: [None, None],
+                verdict,
+                known_deviation: declared.then(|| "why".into()),
+                quick_inconclusive: None,
+                estimate: None,
+                samples_to_resolve: None,
+                detail: String::new(),
+                pending: false,
+            })
+            .collect();
+        CaseResult {
+            id: "fig9_01".into(),
+            fidelity: Fidelity::Full,
+            config: RunConfig::new(Fidelity::Full),
+            entries,
+            fits: Default::default(),
+            series: vec![],
+            outcome: Outcome::default(),
+            failures: vec![],
+            failure_bound: FailureBound::none(),
+            wall_s: 0.0,
+            elapsed_s: 0.0,
+            cached_runs: 0,
+            total_runs: 0,
+            sim_hash: String::new(),
+        }
+    }
+
+    #[test]
+    fn case_labels_count_every_verdict() {
+        use Verdict::*;
+        let c = case_with(&[(Reproduced, false), (Reproduced, false), (Inconclusive, false), (Deviates, true)]);
+        assert_eq!(c.overall(), "partly reproduced: 2 reproduced, 1 inconclusive, 1 deviate (declared)");
+        assert_eq!(c.label(), "partly reproduced");
+        // No entry reproduced and one deviating, even declared: deviates.
+        let c = case_with(&[(Deviates, true), (Inconclusive, false)]);
+        assert_eq!(c.label(), "deviates");
+        assert_eq!(case_with(&[(Inconclusive, false), (Inconclusive, false)]).label(), "inconclusive");
+        assert_eq!(case_with(&[(Reproduced, false)]).overall(), "reproduced: 1 reproduced");
+        let c = case_with(&[(Reproduced, false), (Deviates, false)]);
+        assert_eq!(c.overall(), "deviates: 1 reproduced, 1 deviate (undeclared)");
+    }
+
     #[test]
     fn ids_normalise() {
         assert_eq!(normalize_id("fig4.6").as_deref(), Some("fig4_06"));

@@ -329,4 +329,19 @@ mod tests {
         assert!(Predicate::parse("collapse(0.1)").unwrap().eval(&[&a]).is_err());
         assert_eq!(select(&all, Some("t R=20")).len(), 1);
     }
+
+    #[test]
+    fn statistics_carry_the_points_standard_errors() {
+        // Two samples per x: se = |a − b|/2.
+        let s = Series::from_samples("y", "y", &[(1.0, 1.0), (1.0, 1.2), (2.0, 0.9), (2.0, 0.9), (3.0, 0.5), (3.0, 0.7)]);
+        let sel = vec![&s];
+        let p = |t: &str| Predicate::parse(t).unwrap().eval(&sel).unwrap();
+        let m = p("all_below(2)");
+        assert!((m.value - 1.1).abs() < 1e-12 && (m.se.unwrap() - 0.1).abs() < 1e-12, "{m:?}");
+        // Decreasing everywhere: the largest step is 0.9 − 1.1 = −0.2, se √(0.1² + 0²).
+        let d = p("monotone_decreasing");
+        assert!((d.value + 0.2).abs() < 1e-12 && (d.se.unwrap() - 0.1).abs() < 1e-12, "{d:?}");
+        let n = p("mean_near(0.9, 0.1)");
+        assert!((n.se.unwrap() - (0.02f64).sqrt() / 3.0).abs() < 1e-12, "{n:?}");
+    }
 }

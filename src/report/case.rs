@@ -84,16 +84,27 @@ pub(crate) fn se_short(se_from: &str) -> String {
 }
 
 /// `value ± se` with the se to two significant figures and the value to the same decimal
-/// place; the number of decimals used (`None`: scientific notation).
+/// place; the number of decimals used (`None`: scientific notation, `(6.37 ± 0.15)e-5` for a
+/// value and an se below 10⁻³, `0.95 ± 1.0e-9` for an se far below the value).
 fn plus_minus(v: f64, se: f64) -> (String, Option<usize>) {
     let d = 1 - se.log10().floor() as i32;
+    let small = v != 0.0 && v.abs() < 1e-3 && se < 1e-3;
     if d <= 0 && v.abs() < 1e9 {
         (format!("{} ± {}", fixed(v, 0), fixed(se, 0)), Some(0))
-    } else if d <= 7 && v.abs() < 1e7 {
+    } else if d <= 8 && !small && v.abs() < 1e7 {
         let d = d as usize;
         (format!("{} ± {}", fixed(v, d), fixed(se, d)), Some(d))
     } else {
-        (format!("{} ± {se:.1e}", fmt_num(Some(v))), None)
+        // One exponent for both: the value's (the se's, if the value is smaller).
+        let exp = v.abs().max(se).log10().floor() as i32;
+        let m = d + exp;
+        if small && (0..=4).contains(&m) {
+            let scale = 10f64.powi(exp);
+            let m = m as usize;
+            (format!("({} ± {})e{exp}", fixed(v / scale, m), fixed(se / scale, m)), None)
+        } else {
+            (format!("{} ± {se:.1e}", fmt_num(Some(v))), None)
+        }
     }
 }
 
@@ -115,6 +126,8 @@ fn value_cell(e: &EntryResult) -> (String, Option<usize>) {
             let (pm, d) = plus_minus(v, se);
             (format!("{pm} ({src})"), d)
         }
+        // A bootstrap whose resamples all agree: se 0, but not a deterministic quantity.
+        Some(se) if se == 0.0 && src != "det." => (format!("{} ± 0 ({src})", fmt_num(Some(v))), None),
         _ => (format!("{} ({src})", fmt_num(Some(v))), None),
     };
     if let Some(fit) = e.detail.strip_prefix("fit ± ").and_then(|x| x.parse::<f64>().ok()) {
@@ -127,7 +140,7 @@ fn interval_cell(e: &EntryResult, decimals: Option<usize>) -> String {
     match (e.interval, e.se) {
         (Some([lo, hi]), Some(se)) if se > 0.0 => match decimals {
             Some(d) => format!("[{}, {}]", fixed(lo, d), fixed(hi, d)),
-            None => format!("[{lo:.3e}, {hi:.3e}]"),
+            None => format!("[{}, {}]", fmt_num(Some(lo)), fmt_num(Some(hi))),
         },
         _ => "−".into(),
     }
@@ -163,7 +176,11 @@ fn verdict_cell(e: &EntryResult, fidelity: Fidelity, foot: &mut Footnotes) -> St
             if declared {
                 parts.push("declared".into());
             }
-            if parts.is_empty() { "inconclusive".into() } else { format!("inconclusive ({})", parts.join("; ")) }
+            if parts.is_empty() {
+                "inconclusive".into()
+            } else {
+                format!("inconclusive ({})", parts.join("; "))
+            }
         }
         Verdict::NotRun => {
             let why = cell(&e.detail);
@@ -218,7 +235,8 @@ pub(crate) fn entry_row(e: &EntryResult, source: Option<&Source>, fidelity: Fide
 }
 
 /// The verdict table's header.
-pub(crate) const TABLE_HEADER: &str = "| entry | check | value ± se | interval | band | dissertation | estimate | verdict |\n\
+pub(crate) const TABLE_HEADER: &str =
+    "| entry | check | value ± se | interval | band | dissertation | estimate | verdict |\n\
                                        |---|---|---|---|---|---|---|---|";
 
 /// Shortest passage (in characters) that [`declared_deviations`] writes once for several entries.
@@ -267,7 +285,8 @@ fn longest_shared_passage(a: &[String], b: &[String]) -> Option<Vec<String>> {
             let (n, a0, b0) = (row[j], i - row[j], j - row[j]);
             // Trim to whole clauses with balanced parentheses: start after a clause end in both
             // texts, end on one.
-            let starts = |k: usize| (k == 0 || ends_clause(&a[a0 + k - 1])) && (b0 + k == 0 || ends_clause(&b[b0 + k - 1]));
+            let starts =
+                |k: usize| (k == 0 || ends_clause(&a[a0 + k - 1])) && (b0 + k == 0 || ends_clause(&b[b0 + k - 1]));
             let Some((s, e)) = (0..n).filter(|&k| starts(k)).find_map(|s| {
                 (s + 1..=n).rev().find(|&e| ends_clause(&a[a0 + e - 1]) && balanced(&a[a0 + s..a0 + e])).map(|e| (s, e))
             }) else {
@@ -288,7 +307,8 @@ const MARK_OPEN: char = '⟨';
 
 /// The declared deviations of a case: each entry's `known_deviation` text. A passage of at
 /// least [`SHARED_MIN`] characters, of whole sentences or clauses, that several entries share
-/// (a common cause, a common protocol) is written once, after the entries, as ⟨A⟩, ⟨B⟩, …, and the entries' texts name it.
+/// (a common cause, a common protocol) is written once, after the entries, as ⟨A⟩, ⟨B⟩, …,
+/// and the entries' texts name it.
 pub(crate) fn declared_deviations(entries: &[EntryResult]) -> String {
     let declared: Vec<&EntryResult> = entries.iter().filter(|e| e.known_deviation.is_some()).collect();
     if declared.is_empty() {
@@ -325,11 +345,7 @@ pub(crate) fn declared_deviations(entries: &[EntryResult]) -> String {
         }
         shared.push(run.join(" "));
     }
-    let mut out = String::from("**Declared deviations** (the reasons recorded in the reference data");
-    if !shared.is_empty() {
-        out.push_str("; passages that several entries share are written once, after them, as ⟨A⟩, ⟨B⟩, …");
-    }
-    out.push_str("):\n\n");
+    let mut out = String::from("**Declared deviations.**\n\n");
     for (e, t) in declared.iter().zip(&texts) {
         let _ = writeln!(out, "- **{}** ({}): {}", e.name, e.verdict, cell(&t.join(" ")));
     }
@@ -346,7 +362,7 @@ const NOTE_MAX: usize = 360;
 
 /// Notes of a case shown in REPORT.md; a longer list is collapsed to these and written in full
 /// to `figures/<id>_notes.md`.
-const NOTES_SHOWN: usize = 10;
+const NOTES_SHOWN: usize = 8;
 
 /// Items a bracketed list of numbers keeps in REPORT.md (`[0.167, 0.25, 0.333, …, 10]`).
 const LIST_SHOWN: usize = 3;
@@ -422,7 +438,11 @@ pub(crate) fn notes(all: &[String], failures: &[(String, String)], file: Option<
     }
     if let Some(f) = file {
         let more = notes.len().saturating_sub(NOTES_SHOWN);
-        let what = if more > 0 { format!("{more} more notes, and every note in full") } else { "every note in full".into() };
+        let what = match more {
+            0 => "every note in full".to_string(),
+            1 => "1 more note, and every note in full".to_string(),
+            _ => format!("{more} more notes, and every note in full"),
+        };
         let _ = writeln!(out, "- {what}: [{f}]({f}).");
     }
     out.push('\n');
@@ -459,8 +479,12 @@ pub(crate) fn failed_runs(r: &CaseResult) -> String {
         grouped(b.max as u64),
         cell(&b.why)
     );
-    let examples: Vec<String> =
-        r.failures.iter().take(FAILURE_EXAMPLES).map(|(label, why)| format!("`{label}`: {}", cell(&failure_reason(why)))).collect();
+    let examples: Vec<String> = r
+        .failures
+        .iter()
+        .take(FAILURE_EXAMPLES)
+        .map(|(label, why)| format!("`{label}`: {}", cell(&failure_reason(why))))
+        .collect();
     let _ = write!(s, "{}: {}", if k > FAILURE_EXAMPLES { "For example" } else { "They are" }, examples.join("; "));
     s.push_str(if k > FAILURE_EXAMPLES { "; …\n\n" } else { ".\n\n" });
     s
@@ -476,11 +500,16 @@ fn failure_reason(why: &str) -> String {
 }
 
 /// Characters of a failed run's reason shown in an example.
-const FAILURE_CHARS: usize = 140;
+const FAILURE_CHARS: usize = 110;
 
 /// The summary's failed-runs cell: `k/N (≤ max)`.
 pub(crate) fn failed_cell(r: &CaseResult) -> String {
-    format!("{}/{} (≤ {})", grouped(r.failures.len() as u64), grouped(r.total_runs as u64), grouped(r.failure_bound.max as u64))
+    format!(
+        "{}/{} (≤ {})",
+        grouped(r.failures.len() as u64),
+        grouped(r.total_runs as u64),
+        grouped(r.failure_bound.max as u64)
+    )
 }
 
 /// Writes the section of one case (the figure, its data files and its notes file are written
@@ -571,7 +600,11 @@ pub(crate) fn lead(text: &str, max: usize) -> String {
         let at = first[..cut].rfind("; ").or_else(|| first[..cut].rfind(", ")).unwrap_or(cut);
         return format!("{} …", &first[..at]);
     }
-    if end < text.len() { format!("{first} …") } else { first.to_string() }
+    if end < text.len() {
+        format!("{first} …")
+    } else {
+        first.to_string()
+    }
 }
 
 #[cfg(test)]
@@ -609,8 +642,8 @@ mod tests {
         let row = entry_row(&e, Some(&source("Ch. 4.3")), Fidelity::Full, &mut foot);
         assert_eq!(
             row,
-            "| beta0 | band | 0.512 ± 0.031 (boot); fit ± 0.01337 | [0.450, 0.575] | [0.46, 0.66] | 0.56 (Ch. 4.3, Fig. 4.6) \
-             |  | inconclusive (≈ 1 183 samples would resolve) |"
+            "| beta0 | band | 0.512 ± 0.031 (boot); fit ± 0.01337 | [0.450, 0.575] | [0.46, 0.66] \
+             | 0.56 (Ch. 4.3, Fig. 4.6) |  | inconclusive (≈ 1 183 samples would resolve) |"
         );
         assert_eq!(row.matches(" | ").count(), 7, "eight columns: {row}");
         assert!(foot.0.is_empty());
@@ -664,14 +697,17 @@ mod tests {
         assert_eq!(plus_minus(1234.6, 45.0).0, "1235 ± 45");
         assert_eq!(plus_minus(0.95, 1e-9).0, "0.95 ± 1.0e-9");
         assert_eq!(plus_minus(-0.0001, 0.02).0, "0.000 ± 0.020");
-        assert_eq!(plus_minus(2.5e-10, 1e-11).0, "2.500e-10 ± 1.0e-11");
+        assert_eq!(plus_minus(2.5e-10, 1e-11).0, "(2.50 ± 0.10)e-10");
+        assert_eq!(plus_minus(6.37e-5, 1.5e-6).0, "(6.37 ± 0.15)e-5");
+        assert_eq!(plus_minus(0.999953, 0.00005).0, "0.999953 ± 0.000050");
         assert_eq!(grouped(12600), "12 600");
         assert_eq!(grouped(999), "999");
     }
 
     #[test]
     fn shared_reasons_are_written_once() {
-        let common = "Cause: the surface contact's force is discontinuous in time, so no method has an asymptotic range.";
+        let common =
+            "Cause: the surface contact's force is discontinuous in time, so no method has an asymptotic range.";
         let mut a = entry(Verdict::Deviates);
         a.name = "order_a".into();
         a.known_deviation = Some(format!("Measured order 1.03 (Eq. 1.16). {common}"));
@@ -696,13 +732,19 @@ mod tests {
     fn long_lists_collapse() {
         let n = "smooth: β at cot γ = [0.167, 0.25, 0.333, 0.5, 0.667, 1.0, 10.0]: [-1.0, -1.0] (1400 impacts)";
         assert_eq!(shorten(n), "smooth: β at cot γ = [0.167, 0.25, 0.333, …, 10.0]: [-1.0, -1.0] (1400 impacts)");
-        let failures = vec![("a".to_string(), "run blew up at step 6434 (t = 6.4 R/c): disk point 248 passed".to_string())];
-        let notes: Vec<String> = (0..12).map(|i| format!("note {i}")).chain([format!("x: {}", failures[0].1)]).collect();
+        let failures =
+            vec![("a".to_string(), "run blew up at step 6434 (t = 6.4 R/c): disk point 248 passed".to_string())];
+        let notes: Vec<String> =
+            (0..NOTES_SHOWN + 2).map(|i| format!("note {i}")).chain([format!("x: {}", failures[0].1)]).collect();
         assert!(notes_collapsed(&notes, &failures));
         let text = super::notes(&notes, &failures, Some("figures/x_notes.md"));
-        assert!(text.contains("- note 9\n") && !text.contains("- note 10\n"), "{text}");
+        let last = format!("- note {}\n", NOTES_SHOWN - 1);
+        assert!(text.contains(&last) && !text.contains(&format!("- note {NOTES_SHOWN}\n")), "{text}");
         assert!(text.contains("(1 note names a failed run"), "{text}");
-        assert!(text.contains("2 more notes, and every note in full: [figures/x_notes.md](figures/x_notes.md)"), "{text}");
+        assert!(
+            text.contains("2 more notes, and every note in full: [figures/x_notes.md](figures/x_notes.md)"),
+            "{text}"
+        );
         assert!(!notes_collapsed(&notes[..3], &failures));
     }
 
@@ -710,7 +752,10 @@ mod tests {
     fn long_notes_are_cut_at_a_separator() {
         let long: String = (0..200).map(|i| format!("run_{i}: blew up")).collect::<Vec<_>>().join("; ");
         let s = shorten(&long);
-        assert!(s.len() < 600 && s.contains("run_0: blew up; run_1") && s.contains("characters more in the notes file"), "{s}");
+        assert!(
+            s.len() < 600 && s.contains("run_0: blew up; run_1") && s.contains("characters more in the notes file"),
+            "{s}"
+        );
         assert_eq!(shorten("short"), "short");
     }
 }

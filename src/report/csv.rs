@@ -35,7 +35,11 @@ pub fn number(v: f64) -> String {
     if v.is_nan() {
         "NaN".into()
     } else if v.is_infinite() {
-        if v > 0.0 { "Inf".into() } else { "-Inf".into() }
+        if v > 0.0 {
+            "Inf".into()
+        } else {
+            "-Inf".into()
+        }
     } else if v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
         // Rust's `{}` never uses an exponent: 1e-300 would be 300 digits.
         format!("{v:e}")

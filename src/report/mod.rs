@@ -169,13 +169,10 @@ fn economies_section(w: &mut String) {
     let _ = writeln!(
         w,
         "## Economies\n\nWhere a case models less than the dissertation's full model, what that saves and what it \
-         was measured to change, in brief (` …` marks a cut): `reproductions/shared/economies.rs` gives each in full, \
-         with how it was measured.\n"
+         was measured to change, shortened to its first sentence (` …` marks a cut): \
+         `reproductions/shared/economies.rs` gives each in full, with how it was measured.\n"
     );
-    let _ = writeln!(
-        w,
-        "| economy: what is modelled | cases | instead of | saves | change in the answer | status |"
-    );
+    let _ = writeln!(w, "| economy: what is modelled | cases | instead of | saves | change in the answer | status |");
     let _ = writeln!(w, "|---|---|---|---|---|---|");
     for e in crate::reproductions::ECONOMIES {
         let _ = writeln!(
@@ -186,7 +183,7 @@ fn economies_section(w: &mut String) {
             e.cases.join(", "),
             cell(e.of),
             cell(&case::lead(e.saves, 200)),
-            cell(&case::lead(e.change, 300)),
+            cell(&case::lead(e.change, 240)),
             e.status
         );
     }
@@ -226,7 +223,8 @@ bootstrap over the case's independent samples; **pts**, propagated from the poin
 deterministic quantity, whose se is 0 (its interval is the value itself, shown as −). *interval* is what the verdict \
 judges. *dissertation* is the text's own number with where it is printed; *estimate* is a reference value the \
 text does not print (read off a figure, a placeholder, the project's own estimate, the harness's bound), with \
-where it comes from. *declared*: a known deviation, whose reason follows the case's table; an undeclared \
+where it comes from. *declared*: a known deviation, whose reason (recorded in the reference data) follows the \
+case's figure, a passage that several entries share written once after them as ⟨A⟩, ⟨B⟩, …; an undeclared \
 deviation is in bold. Entries whose source is `harness` (`failed_runs`, energy errors) are numerical checks of \
 the harness, not claims of the text. In the figures, markers joined by lines are means over samples with ± 1 se \
 bars; lines without markers are curves (theory, traces); the data of every point are in `figures/<id>.csv`.";
@@ -299,7 +297,8 @@ pub fn write(
         let r = match res {
             Ok(r) => r,
             Err(e) => {
-                let _ = writeln!(w, "## {}\n\n**{}**\n\n**Error:** {}\n", case.id(), case.title(), cell(&e.to_string()));
+                let _ =
+                    writeln!(w, "## {}\n\n**{}**\n\n**Error:** {}\n", case.id(), case.title(), cell(&e.to_string()));
                 continue;
             }
         };
@@ -315,7 +314,8 @@ pub fn write(
         if curves {
             write_atomic(&figs.join(format!("{}_curves.csv", r.id)), &csv::curves_csv(&r.outcome.curves))?;
         }
-        let notes_file = case::notes_collapsed(&r.outcome.notes, &r.failures).then(|| format!("figures/{}_notes.md", r.id));
+        let notes_file =
+            case::notes_collapsed(&r.outcome.notes, &r.failures).then(|| format!("figures/{}_notes.md", r.id));
         if let Some(f) = &notes_file {
             write_atomic(&dir.join(f), &case::notes_file(&r.id, case.title(), command, &r.outcome.notes))?;
         }
@@ -329,7 +329,7 @@ pub fn write(
     let _ = writeln!(
         w,
         "## Discrepancies\n\nWhere the dissertation's equations and numbers do not fit together, and how we read \
-         them: each in brief, its first sentences (` …` marks a cut). The full entries, with the measurements behind \
+         them, each shortened to its first sentence (` …` marks a cut). The full entries, with the measurements behind \
          them, are the registry `harness::discrepancy::all()` (`src/harness/discrepancy.rs`, `src/theory/`, \
          `src/modal/`).\n"
     );
@@ -341,8 +341,8 @@ pub fn write(
             d.id,
             d.origin,
             d.source,
-            case::lead(&d.issue, 260),
-            case::lead(&d.reading, 260)
+            case::lead(&d.issue, 180),
+            case::lead(&d.reading, 180)
         );
     }
     let commit = git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
@@ -370,7 +370,12 @@ pub fn write(
     }
     let _ = writeln!(w, "- {}", crate::harness::RUSTC_VERSION);
     let _ = writeln!(w, "- generated {} by `{command}`", today());
-    let _ = writeln!(w, "- rerun one case: `cargo run --release -- run <id> --{}` (e.g. `run fig2_05`); all: `cargo run --release -- report --{}`", cfg.fidelity, cfg.fidelity);
+    let _ = writeln!(
+        w,
+        "- rerun one case: `cargo run --release -- run <id> --{}` (e.g. `run fig2_05`); all: \
+         `cargo run --release -- report --{}`",
+        cfg.fidelity, cfg.fidelity
+    );
     write_atomic(out, &md)?;
     Ok(figures)
 }

@@ -30,7 +30,7 @@ const COLOURS: [RGBColor; 10] = [
 const SHAPES: usize = 5;
 
 /// Legend text size (px), line height (px), and the characters of a legend line before it wraps.
-const LEGEND_FONT: u32 = 13;
+const LEGEND_FONT: u32 = 14;
 const LEGEND_LINE: i32 = 17;
 const LEGEND_CHARS: usize = 32;
 
@@ -225,7 +225,7 @@ pub fn draw(path: &Path, title: &str, outcome: &Outcome) -> Result<bool, Harness
     let legend = legend_entries(outcome);
     let plot = if outcome.plot.square { (600, 600) } else { (720, 480) };
     let widest = legend.iter().flat_map(|e| &e.lines).map(|l| l.chars().count()).max().unwrap_or(0);
-    let legend_w = if legend.is_empty() { 0 } else { 52 + (widest as f64 * 0.6 * LEGEND_FONT as f64).ceil() as u32 };
+    let legend_w = if legend.is_empty() { 0 } else { 48 + (widest as f64 * 0.5 * LEGEND_FONT as f64).ceil() as u32 };
     let legend_h = 40 + legend.iter().map(|e| e.lines.len() as i32 * LEGEND_LINE + 4).sum::<i32>().max(0) as u32;
     let size = (plot.0 + legend_w, plot.1.max(legend_h));
     let lin = |lo: f64, hi: f64, f: f64| {
@@ -424,8 +424,9 @@ mod tests {
     #[test]
     fn log_ticks_thin_out_over_many_decades() {
         assert_eq!(log_ticks(0.9, 11.0), vec![1.0, 2.0, 5.0, 10.0]);
-        assert_eq!(log_ticks(1e-14, 1e-3).len(), 12);
-        assert!(log_ticks(1e-20, 1.0).len() <= 11);
+        assert_eq!(log_ticks(1e-7, 1e-3).len(), 5, "one a decade over up to eight");
+        assert!((5..=9).contains(&log_ticks(1e-14, 1e-3).len()), "every other decade beyond");
+        assert!(log_ticks(1e-20, 1.0).len() <= 9);
         assert_eq!(log_ticks(1.1, 1.9).len(), 0, "no 1 … 9 inside");
         assert_eq!(log_ticks(1.5, 4.5), vec![2.0, 3.0, 4.0]);
     }
@@ -443,7 +444,8 @@ mod tests {
         use crate::harness::{Curve, Point};
         let mut o = Outcome::default();
         let pt = |x: f64, mean: f64| Point { x, n: 4, mean, sd: Some(0.2), se: Some(0.1) };
-        o.series = vec![Series { name: "e rough".into(), quantity: "e".into(), points: vec![pt(1.0, 0.5), pt(2.0, 0.7)] }];
+        o.series =
+            vec![Series { name: "e rough".into(), quantity: "e".into(), points: vec![pt(1.0, 0.5), pt(2.0, 0.7)] }];
         o.curves = vec![Curve::line("theory", vec![0.0, 3.0], vec![0.4, 0.8])];
         let dir = std::env::temp_dir().join(format!("restitution-plot-{}", std::process::id()));
         let path = dir.join("t.svg");
@@ -453,7 +455,8 @@ mod tests {
         assert!(svg.contains("<polyline"), "series and curves are lines");
         // The legend's text starts right of the 720 px data panel.
         let x_of = |label: &str| {
-            let at = svg.find(&format!(">{label}<")).expect("legend text");
+            let at =
+                svg.find(&format!(">\n{label}\n<")).or_else(|| svg.find(&format!(">{label}<"))).expect("legend text");
             let tag = &svg[svg[..at].rfind("<text").unwrap()..at];
             let x = tag.split("x=\"").nth(1).unwrap().split('"').next().unwrap();
             x.parse::<f64>().unwrap()
