@@ -332,6 +332,11 @@ impl Reproduction for Case {
         "fig2_02"
     }
 
+    /// The independent unit is the orientation θ = π n/72 of the lattice (coordinate `n`).
+    fn resample_unit(&self) -> Option<&'static str> {
+        Some("n")
+    }
+
     fn title(&self) -> &'static str {
         "COR vs impact speed, models A and B at T = 0"
     }

@@ -104,6 +104,11 @@ impl Reproduction for Case {
         "fig2_05"
     }
 
+    /// The independent unit is the orientation θ = π n/72 of the lattice (coordinate `n`).
+    fn resample_unit(&self) -> Option<&'static str> {
+        Some("n")
+    }
+
     fn title(&self) -> &'static str {
         "Contact time vs impact speed, model A"
     }

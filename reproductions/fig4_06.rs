@@ -361,17 +361,22 @@ impl Reproduction for Case {
         let large = beta("n6400", "beta N=6400");
         let large_cot =
             |s: &Series| -> Vec<f64> { s.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect() };
-        // The spread of the mean β over the angles, noise-corrected: √max(0, sd² − ⟨se²⟩), the
-        // part that the per-angle standard errors do not explain (harness::bootstrap).
-        let spread = |s: &Series, angles: &[f64]| -> Option<f64> {
+        // The spread of the mean β over the angles, noise-corrected: v = sd² − ⟨se²⟩, the part of
+        // the variance that the per-angle standard errors do not explain. Reported as √max(0, v)
+        // (harness::bootstrap::noise_corrected); a change between sizes is taken between the
+        // signed roots sign(v)·√|v|, which keep their noise where a spread is unresolved (both
+        // floored to 0 would make a "change" of exactly 0 with no error).
+        let spread_v = |s: &Series, angles: &[f64]| -> Option<f64> {
             let pts: Vec<&Point> = s.points.iter().filter(|p| angles.contains(&p.x)).collect();
             let m: Vec<f64> = pts.iter().map(|p| p.mean).collect();
             let se: Vec<f64> = pts.iter().filter_map(|p| p.se).collect();
-            sd(&m).map(|sd| crate::harness::bootstrap::noise_corrected(sd, &se))
+            let mean_var = if se.is_empty() { 0.0 } else { se.iter().map(|e| e * e).sum::<f64>() / se.len() as f64 };
+            sd(&m).map(|sd| sd * sd - mean_var)
         };
+        let spread = |s: &Series, angles: &[f64]| spread_v(s, angles).map(|v| v.signum() * v.abs().sqrt());
         let mut flat = vec![];
         for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main), (LARGE_POINTS, &large)] {
-            if let Some(sd) = spread(s, &large_cot(s)) {
+            if let Some(sd) = spread_v(s, &large_cot(s)).map(|v| v.max(0.0).sqrt()) {
                 flat.extend(Point::reduce(n as f64, &[sd]));
                 out.values.insert(format!("beta_spread_large_cot_n{n}"), sd);
             }
@@ -386,8 +391,8 @@ impl Reproduction for Case {
             match (spread(lo.1, &angles), spread(hi.1, &angles)) {
                 (Some(a), Some(b)) => {
                     out.notes.push(format!(
-                        "β spread over cot γ ≥ 2.5 (noise-corrected), {} → {} points: {a:.3} → {b:.3}, change {:+.3} \
-                         (its se is the harness's bootstrap over lattices, in the verdict table).",
+                        "β spread over cot γ ≥ 2.5 (noise-corrected, signed root), {} → {} points: {a:.3} → {b:.3}, \
+                         change {:+.3} (its se is the harness's bootstrap over lattices, in the verdict table).",
                         lo.0,
                         hi.0,
                         b - a,

@@ -62,6 +62,11 @@ impl Reproduction for Case {
         "fig6_02"
     }
 
+    /// The independent unit is the lattice seed (coordinate `seed`).
+    fn resample_unit(&self) -> Option<&'static str> {
+        Some("seed")
+    }
+
     fn title(&self) -> &'static str {
         "Load against macroscopic deformation of the random disk, Eq. 6.1"
     }

@@ -53,9 +53,18 @@ pub fn seed_of(text: &str) -> u64 {
     text.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
 }
 
-/// The coordinates of `spec` other than `unit`, as an exact key.
-fn others(spec: &RunSpec, unit: &str) -> Vec<(String, u64)> {
-    spec.coords.iter().filter(|(k, _)| k.as_str() != unit).map(|(k, v)| (k.clone(), v.to_bits())).collect()
+/// What identifies a run apart from its unit: the coordinates other than `unit` and the label
+/// with the unit's value taken out (its last occurrence, as `_s12`, `_th3` and `sample12` end a
+/// label), so that two series that differ only by label prefix (`rough_…`, `smooth_…`) are
+/// never mixed.
+fn others(spec: &RunSpec, unit: &str, u: f64) -> (Vec<(String, u64)>, String) {
+    let coords = spec.coords.iter().filter(|(k, _)| k.as_str() != unit).map(|(k, v)| (k.clone(), v.to_bits())).collect();
+    let token = if u.fract() == 0.0 && u.abs() < 1e15 { format!("{}", u as i64) } else { format!("{u}") };
+    let stem = match spec.label.rfind(&token) {
+        Some(i) => format!("{}\u{0}{}", &spec.label[..i], &spec.label[i + token.len()..]),
+        None => spec.label.clone(),
+    };
+    (coords, stem)
 }
 
 /// The runs of one case arranged for resampling over `unit`.
@@ -68,6 +77,9 @@ pub struct Resampler<'a> {
     slot: Vec<Option<(usize, usize)>>,
     /// (group, unit index) → run index.
     at: BTreeMap<(usize, usize), usize>,
+    /// Two runs with the same group and unit (the case's coordinates and labels do not tell its
+    /// samples apart): nothing is resampled.
+    ambiguous: Option<String>,
 }
 
 impl<'a> Resampler<'a> {
@@ -77,8 +89,9 @@ impl<'a> Resampler<'a> {
             runs.iter().filter_map(|r| r.spec.coords.get(unit).copied()).filter(|u| u.is_finite()).collect();
         units.sort_by(f64::total_cmp);
         units.dedup();
-        let mut groups: BTreeMap<Vec<(String, u64)>, usize> = BTreeMap::new();
+        let mut groups: BTreeMap<(Vec<(String, u64)>, String), usize> = BTreeMap::new();
         let mut at = BTreeMap::new();
+        let mut ambiguous = None;
         let slot = runs
             .iter()
             .enumerate()
@@ -86,17 +99,26 @@ impl<'a> Resampler<'a> {
                 let u = r.spec.coords.get(unit).copied().filter(|u| u.is_finite())?;
                 let ui = units.binary_search_by(|x| x.total_cmp(&u)).ok()?;
                 let n = groups.len();
-                let g = *groups.entry(others(&r.spec, unit)).or_insert(n);
-                at.insert((g, ui), i);
+                let g = *groups.entry(others(&r.spec, unit, u)).or_insert(n);
+                if let Some(j) = at.insert((g, ui), i) {
+                    ambiguous.get_or_insert(format!("runs `{}` and `{}`", runs[j].spec.label, r.spec.label));
+                }
                 Some((g, ui))
             })
             .collect();
-        Self { runs, units, slot, at }
+        Self { runs, units, slot, at, ambiguous }
     }
 
-    /// How many independent units there are.
+    /// How many independent units there are (0 when the runs are ambiguous, see
+    /// [`Resampler::ambiguous`]).
     pub fn units(&self) -> usize {
-        self.units.len()
+        if self.ambiguous.is_some() { 0 } else { self.units.len() }
+    }
+
+    /// Two runs that share their group and unit, if any: the case's samples cannot be told
+    /// apart and nothing is resampled.
+    pub fn ambiguous(&self) -> Option<&str> {
+        self.ambiguous.as_deref()
     }
 
     /// Replicate `b` of the bootstrap seeded with `seed`: the runs in their order, with every

@@ -664,7 +664,7 @@ pub fn execute_plan(
         o.values.insert(FAILED_RUNS.into(), results.iter().filter(|r| r.result.is_err()).count() as f64);
         o
     };
-    let outcome = with_failures(case.reduce(cfg, &results)?);
+    let mut outcome = with_failures(case.reduce(cfg, &results)?);
     // The bootstrap over the case's independent unit (module `bootstrap`).
     let unit = case.resample_unit();
     let resampler = unit.map(|u| bootstrap::Resampler::new(&results, u));
@@ -684,6 +684,13 @@ pub fn execute_plan(
         }
         _ => Vec::new(),
     };
+    if let Some(why) = resampler.as_ref().and_then(|r| r.ambiguous()) {
+        outcome.notes.push(format!(
+            "No bootstrap: {why} share every coordinate but `{}`, so the samples cannot be told apart; \
+             standard errors come from the points.",
+            unit.unwrap_or_default()
+        ));
+    }
     let reps = resampler.as_ref().filter(|_| !replicates.is_empty()).map(|rs| verdict::Replicates {
         outcomes: &replicates,
         unit: unit.unwrap_or_default(),

@@ -4,7 +4,8 @@
 
 use crate::harness::reference::{ReferenceData, Source};
 use crate::harness::verdict::{fmt_band, fmt_num};
-use crate::harness::{CaseResult, EntryResult, Fidelity, Reproduction, Verdict};
+use crate::harness::{CaseResult, EntryResult, FailureBound, Fidelity, Reproduction, Verdict};
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 /// A Markdown table cell: no pipes, no line breaks.
@@ -25,11 +26,17 @@ pub(crate) fn grouped(n: u64) -> String {
     out
 }
 
-/// The numbered notes under a case's verdict table.
+/// The numbered notes under a case's verdict table, and the report-wide tags of estimate
+/// reasons that recur (`E1`, defined once at the top of the report).
 #[derive(Default)]
-pub(crate) struct Footnotes(Vec<String>);
+pub(crate) struct Footnotes(Vec<String>, BTreeMap<String, String>);
 
 impl Footnotes {
+    /// Footnotes that write the estimate reasons of `recurring` as their tags.
+    pub(crate) fn with_recurring(recurring: &BTreeMap<String, String>) -> Self {
+        Footnotes(Vec::new(), recurring.clone())
+    }
+
     /// Adds `text` (or finds it) and returns its superscript mark.
     fn mark(&mut self, text: String) -> String {
         let k = match self.0.iter().position(|t| *t == text) {
@@ -164,8 +171,12 @@ fn verdict_cell(e: &EntryResult, fidelity: Fidelity, foot: &mut Footnotes) -> St
         Verdict::Inconclusive => {
             let mut parts = Vec::new();
             if fidelity == Fidelity::Full {
-                if let Some(n) = e.samples_to_resolve {
-                    parts.push(format!("≈ {} samples would resolve", grouped(n.max(0.0) as u64)));
+                match e.samples_to_resolve {
+                    Some(n) if n.is_finite() && n <= 1e9 => {
+                        parts.push(format!("≈ {} samples would resolve", grouped(n.max(0.0) as u64)))
+                    }
+                    Some(_) => parts.push("at a band edge: more than 10⁹ samples would resolve".into()),
+                    None => {}
                 }
             } else if let Some(why) = &e.quick_inconclusive {
                 let mark = foot.mark(format!("**{}**, inconclusive at quick fidelity: {}", e.name, cell(why)));
@@ -218,7 +229,9 @@ pub(crate) fn entry_row(e: &EntryResult, source: Option<&Source>, fidelity: Fide
     let estimate = match &e.estimate {
         Some(why) => {
             let v = fmt_num(e.reference);
-            if why.chars().count() <= 50 {
+            if let Some(tag) = foot.1.get(why) {
+                format!("{v} ({tag})")
+            } else if why.chars().count() <= 50 {
                 format!("{v} ({})", cell(why))
             } else {
                 format!("{v}{}", foot.mark(format!("**{}**, estimate: {}", e.name, cell(why))))
@@ -232,6 +245,37 @@ pub(crate) fn entry_row(e: &EntryResult, source: Option<&Source>, fidelity: Fide
         cell(&e.name),
         fmt_band(e.band)
     )
+}
+
+/// Estimate reasons given by at least `min` entries over `results`, tagged `E1`, `E2`, … in
+/// order of frequency (then text): the report defines each once.
+pub(crate) fn recurring_estimates<'a>(
+    results: impl IntoIterator<Item = &'a CaseResult>,
+    min: usize,
+) -> BTreeMap<String, String> {
+    let mut count: BTreeMap<&str, usize> = BTreeMap::new();
+    for r in results {
+        for e in &r.entries {
+            if let Some(why) = &e.estimate {
+                *count.entry(why.as_str()).or_default() += 1;
+            }
+        }
+    }
+    let mut common: Vec<(&str, usize)> = count.into_iter().filter(|&(_, n)| n >= min).collect();
+    common.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+    common.iter().enumerate().map(|(i, (why, _))| (why.to_string(), format!("E{}", i + 1))).collect()
+}
+
+/// What the caller wrote beside a case's section: the figure, the data files, the notes file.
+pub(crate) struct Outputs<'a> {
+    /// `figures/<id>.svg`.
+    pub figure: bool,
+    /// `figures/<id>.csv`.
+    pub data: bool,
+    /// `figures/<id>_curves.csv`.
+    pub curves: bool,
+    /// The notes file, when REPORT.md shows only some of the notes.
+    pub notes_file: Option<&'a str>,
 }
 
 /// The verdict table's header.
@@ -439,9 +483,9 @@ pub(crate) fn notes(all: &[String], failures: &[(String, String)], file: Option<
     if let Some(f) = file {
         let more = notes.len().saturating_sub(NOTES_SHOWN);
         let what = match more {
-            0 => "every note in full".to_string(),
-            1 => "1 more note, and every note in full".to_string(),
-            _ => format!("{more} more notes, and every note in full"),
+            0 => "All notes in full".to_string(),
+            1 => "1 more note, and all in full".to_string(),
+            _ => format!("{more} more notes, and all in full"),
         };
         let _ = writeln!(out, "- {what}: [{f}]({f}).");
     }
@@ -472,13 +516,13 @@ pub(crate) fn failed_runs(r: &CaseResult) -> String {
         let bound = if b.max > 0 { format!(" (at most {} accepted)", grouped(b.max as u64)) } else { String::new() };
         return format!("**Failed runs:** none of {}{bound}.\n\n", grouped(n as u64));
     }
-    let mut s = format!(
-        "**Failed runs:** {} of {} (at most {} accepted: {}). ",
-        grouped(k as u64),
-        grouped(n as u64),
-        grouped(b.max as u64),
-        cell(&b.why)
-    );
+    // The default bound's reason is stated once, at the top of the report.
+    let bound = if *b == FailureBound::none() {
+        "none accepted".to_string()
+    } else {
+        format!("at most {} accepted: {}", grouped(b.max as u64), cell(&b.why))
+    };
+    let mut s = format!("**Failed runs:** {} of {} ({bound}). ", grouped(k as u64), grouped(n as u64));
     let examples: Vec<String> = r
         .failures
         .iter()
@@ -494,13 +538,13 @@ pub(crate) fn failed_runs(r: &CaseResult) -> String {
 fn failure_reason(why: &str) -> String {
     let why = why.split_once("; try ").map_or(why, |(reason, _)| reason);
     match why.char_indices().nth(FAILURE_CHARS) {
-        Some((i, _)) => format!("{} …", &why[..i]),
+        Some((i, _)) => format!("{} …", &why[..why[..i].rfind(' ').unwrap_or(i)]),
         None => why.to_string(),
     }
 }
 
 /// Characters of a failed run's reason shown in an example.
-const FAILURE_CHARS: usize = 110;
+const FAILURE_CHARS: usize = 120;
 
 /// The summary's failed-runs cell: `k/N (≤ max)`.
 pub(crate) fn failed_cell(r: &CaseResult) -> String {
@@ -519,10 +563,8 @@ pub(crate) fn section(
     case: &dyn Reproduction,
     refdata: &ReferenceData,
     r: &CaseResult,
-    figure: bool,
-    data: bool,
-    curves: bool,
-    notes_file: Option<&str>,
+    out: &Outputs,
+    recurring: &BTreeMap<String, String>,
 ) {
     let id = &r.id;
     let _ = writeln!(w, "## {id}\n");
@@ -538,7 +580,7 @@ pub(crate) fn section(
     let _ = writeln!(w, "**Claim.** {}\n", case.claim());
     let _ = writeln!(w, "**Verdict: {}.**\n", r.overall());
     let _ = writeln!(w, "{TABLE_HEADER}");
-    let mut foot = Footnotes::default();
+    let mut foot = Footnotes::with_recurring(recurring);
     for e in &r.entries {
         let source = refdata.entries.get(&e.name).map(|x| &x.source);
         let _ = writeln!(w, "{}", entry_row(e, source, r.fidelity, &mut foot));
@@ -560,20 +602,20 @@ pub(crate) fn section(
             .collect();
         let _ = writeln!(w, "**Fits** (± the fit's own standard error): {}.\n", fits.join("; "));
     }
-    if figure {
+    if out.figure {
         let _ = writeln!(w, "![{id}](figures/{id}.svg)\n");
     }
     let mut files = Vec::new();
-    if data {
+    if out.data {
         files.push(format!("[points](figures/{id}.csv)"));
     }
-    if curves {
+    if out.curves {
         files.push(format!("[curves](figures/{id}_curves.csv)"));
     }
     files.push(format!("[bands and their reasons](reference-data/{id}.json)"));
     let _ = writeln!(w, "Data: {}.\n", files.join(", "));
     w.push_str(&declared_deviations(&r.entries));
-    w.push_str(&notes(&r.outcome.notes, &r.failures, notes_file));
+    w.push_str(&notes(&r.outcome.notes, &r.failures, out.notes_file));
     w.push_str(&failed_runs(r));
 }
 
@@ -647,6 +689,10 @@ mod tests {
         );
         assert_eq!(row.matches(" | ").count(), 7, "eight columns: {row}");
         assert!(foot.0.is_empty());
+        let mut edge = e.clone();
+        edge.samples_to_resolve = Some(1.8e19);
+        let row = entry_row(&edge, None, Fidelity::Full, &mut foot);
+        assert!(row.ends_with("| inconclusive (at a band edge: more than 10⁹ samples would resolve) |"), "{row}");
     }
 
     #[test]
@@ -663,6 +709,17 @@ mod tests {
         assert_eq!(cols[7], "inconclusive (quick tier²; declared) |");
         assert!(foot.0[0].contains("estimate: read off Fig. 4.6"), "{:?}", foot.0);
         assert!(foot.0[1].contains("two samples per angle"), "{:?}", foot.0);
+    }
+
+    #[test]
+    fn a_recurring_estimate_is_written_as_its_tag() {
+        let mut e = entry(Verdict::Reproduced);
+        e.estimate = Some("the ideal value: the text states the property in words and gives no number".into());
+        let recurring = BTreeMap::from([(e.estimate.clone().unwrap(), "E1".to_string())]);
+        let mut foot = Footnotes::with_recurring(&recurring);
+        let row = entry_row(&e, Some(&source("Ch. 4.3")), Fidelity::Full, &mut foot);
+        assert_eq!(row.split(" | ").nth(6), Some("0.56 (E1)"), "{row}");
+        assert!(foot.0.is_empty());
     }
 
     #[test]
@@ -741,10 +798,7 @@ mod tests {
         let last = format!("- note {}\n", NOTES_SHOWN - 1);
         assert!(text.contains(&last) && !text.contains(&format!("- note {NOTES_SHOWN}\n")), "{text}");
         assert!(text.contains("(1 note names a failed run"), "{text}");
-        assert!(
-            text.contains("2 more notes, and every note in full: [figures/x_notes.md](figures/x_notes.md)"),
-            "{text}"
-        );
+        assert!(text.contains("2 more notes, and all in full: [figures/x_notes.md](figures/x_notes.md)"), "{text}");
         assert!(!notes_collapsed(&notes[..3], &failures));
     }
 

@@ -229,6 +229,9 @@ deviation is in bold. Entries whose source is `harness` (`failed_runs`, energy e
 the harness, not claims of the text. In the figures, markers joined by lines are means over samples with ± 1 se \
 bars; lines without markers are curves (theory, traces); the data of every point are in `figures/<id>.csv`.";
 
+/// Estimate reasons given by at least this many entries are tagged (`E1`) and defined once.
+const RECURRING: usize = 3;
+
 /// Writes the report to `out`, the figures and their data (`<id>.svg`, `<id>.csv`,
 /// `<id>_curves.csv`, and `<id>_notes.md` where REPORT.md shows only some of a case's notes)
 /// to `figures/` beside it; returns the number of figures written.
@@ -258,7 +261,19 @@ pub fn write(
         cfg.fidelity
     );
     let _ = writeln!(w, "{}\n", verdict_rule());
-    let _ = writeln!(w, "{READING}\n");
+    let _ = writeln!(
+        w,
+        "{READING} A case's failed runs are counted against its bound (the harness entry `failed_runs`); \
+         unless the case gives a bound and why, none is accepted: {}.\n",
+        crate::harness::FailureBound::none().why
+    );
+    let recurring = case::recurring_estimates(results.iter().flatten(), RECURRING);
+    if !recurring.is_empty() {
+        let mut tags: Vec<(&String, &String)> = recurring.iter().map(|(why, tag)| (tag, why)).collect();
+        tags.sort_by_key(|(tag, _)| tag[1..].parse::<usize>().unwrap_or(0));
+        let list: Vec<String> = tags.iter().map(|(tag, why)| format!("**{tag}**: {}", cell(why))).collect();
+        let _ = writeln!(w, "**Estimates that recur**, tagged in the tables: {}.\n", list.join("; "));
+    }
     let _ = writeln!(w, "## Summary\n");
     let _ = writeln!(w, "| case | title | fidelity | verdict | failed runs (≤ bound) |\n|---|---|---|---|---|");
     for ((case, _), res) in cases.iter().zip(results) {
@@ -319,7 +334,8 @@ pub fn write(
         if let Some(f) = &notes_file {
             write_atomic(&dir.join(f), &case::notes_file(&r.id, case.title(), command, &r.outcome.notes))?;
         }
-        case::section(w, *case, refdata, r, figure, data, curves, notes_file.as_deref());
+        let outputs = case::Outputs { figure, data, curves, notes_file: notes_file.as_deref() };
+        case::section(w, *case, refdata, r, &outputs, &recurring);
     }
     if !budget.quick.is_empty() {
         budget_section(w, budget);
