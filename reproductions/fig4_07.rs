@@ -38,9 +38,7 @@
 //! **Reference data:** `reference-data/fig4_07.json`.
 
 use super::shared::ch4::{self as ch4, MAIN};
-use crate::harness::{
-    Curve, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
-};
+use crate::harness::{Curve, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
 use crate::theory::maw::{eta_eq_b5, inertia_coefficients_eq_b2, MawParams, MawRegime, RigidBody};
 use crate::theory::walton::maw_mu_eq4_7;
 

@@ -73,7 +73,9 @@
 //! **Reference data:** `reference-data/fig5_02.json`.
 
 use super::shared::ch5::{self as c5, Reading, E_ALPHA, NU_DISSERTATION, NU_OURS, POINTS, SOFT, SPEED, STIFF};
-use crate::harness::{FailureBound, Curve, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
+use crate::harness::{
+    Curve, FailureBound, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+};
 
 /// The slow impact speed of Ch. 5.4, c.
 const SLOW: f64 = 0.01;

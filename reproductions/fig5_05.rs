@@ -65,7 +65,6 @@ use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, Ru
 /// 5.4 and 5.7 (module doc, "Readings").
 const READING: Reading = Reading::Stiff;
 
-
 /// The case.
 pub struct Case;
 

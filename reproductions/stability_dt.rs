@@ -33,8 +33,9 @@
 //!
 //! **Reference data:** `reference-data/stability_dt.json`.
 
-use crate::harness::{FailureBound, 
-    Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
+use crate::harness::{
+    Curve, FailureBound, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+    Series,
 };
 use crate::integrate::Method;
 use crate::scene::presets;
@@ -120,7 +121,10 @@ impl Reproduction for Case {
     }
 
     fn failure_bound(&self, runs: usize) -> FailureBound {
-        FailureBound::all(runs, "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement")
+        FailureBound::all(
+            runs,
+            "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement",
+        )
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

@@ -78,7 +78,10 @@ impl Reproduction for Case {
     }
 
     fn failure_bound(&self, runs: usize) -> FailureBound {
-        FailureBound::all(runs, "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement")
+        FailureBound::all(
+            runs,
+            "the study steps past each integrator's stable step on purpose: a blow-up there is a measurement",
+        )
     }
 
     fn runs(&self, _cfg: &RunConfig) -> Vec<RunSpec> {

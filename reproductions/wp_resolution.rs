@@ -55,8 +55,8 @@
 //! **Reference data:** `reference-data/wp_resolution.json`.
 
 use super::shared::ch4;
-use crate::harness::{FailureBound, 
-    Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
+use crate::harness::{
+    FailureBound, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
 };
 use crate::integrate::Method;
 use crate::modal::{ImpactRun, ModelB};

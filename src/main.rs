@@ -2,6 +2,7 @@
 
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
 use restitution::error::ParamError;
 use restitution::harness::cache::write_atomic;
 use restitution::harness::reference::{self, ReferenceData};
@@ -9,7 +10,6 @@ use restitution::harness::verdict::{fmt_band, fmt_num};
 use restitution::harness::{self, Cache, CaseResult, Fidelity, HarnessError, Job, Reproduction, RunConfig};
 use restitution::integrate::Method;
 use restitution::scene::{presets, SceneSpec};
-use rayon::prelude::*;
 use restitution::{report, reproductions};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

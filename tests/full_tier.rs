@@ -64,7 +64,11 @@ fn every_committed_case_is_tested() {
 
 /// 4 significant figures (what the report prints), exact integers kept.
 fn sig4(v: f64) -> f64 {
-    if v.fract() == 0.0 && v.abs() < 1e9 { v } else { round_sig(v, 4) }
+    if v.fract() == 0.0 && v.abs() < 1e9 {
+        v
+    } else {
+        round_sig(v, 4)
+    }
 }
 
 fn snapshot(r: &restitution::harness::CaseResult) -> Value {

@@ -2,7 +2,7 @@
 //! and within one process.
 
 use restitution::harness::{
-    cached_costs, execute, same_at_both_fidelities, Plan, Cache, Fidelity, HarnessError, Job, Outcome, ReferenceData,
+    cached_costs, execute, same_at_both_fidelities, Cache, Fidelity, HarnessError, Job, Outcome, Plan, ReferenceData,
     Reproduction, RunConfig, RunResult, RunSpec,
 };
 use restitution::integrate::Method;

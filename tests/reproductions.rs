@@ -116,7 +116,8 @@ fn check(id: &str) {
     let evaluated = r.entries.iter().filter(|e| e.verdict != Verdict::NotRun).count();
     let mut problems: Vec<String> = r.entries.iter().filter_map(|e| test_rule(e, Fidelity::Quick).err()).collect();
     if evaluated <= 1 {
-        problems.push(format!("only {evaluated} entry is evaluated at quick fidelity: a case must evaluate its claims"));
+        problems
+            .push(format!("only {evaluated} entry is evaluated at quick fidelity: a case must evaluate its claims"));
     }
     assert!(problems.is_empty(), "{id} at quick fidelity:\n  {}", problems.join("\n  "));
     let mut settings = insta::Settings::clone_current();

@@ -58,7 +58,8 @@ pub fn seed_of(text: &str) -> u64 {
 /// label), so that two series that differ only by label prefix (`rough_…`, `smooth_…`) are
 /// never mixed.
 fn others(spec: &RunSpec, unit: &str, u: f64) -> (Vec<(String, u64)>, String) {
-    let coords = spec.coords.iter().filter(|(k, _)| k.as_str() != unit).map(|(k, v)| (k.clone(), v.to_bits())).collect();
+    let coords =
+        spec.coords.iter().filter(|(k, _)| k.as_str() != unit).map(|(k, v)| (k.clone(), v.to_bits())).collect();
     let token = if u.fract() == 0.0 && u.abs() < 1e15 { format!("{}", u as i64) } else { format!("{u}") };
     let stem = match spec.label.rfind(&token) {
         Some(i) => format!("{}\u{0}{}", &spec.label[..i], &spec.label[i + token.len()..]),
@@ -112,7 +113,11 @@ impl<'a> Resampler<'a> {
     /// How many independent units there are (0 when the runs are ambiguous, see
     /// [`Resampler::ambiguous`]).
     pub fn units(&self) -> usize {
-        if self.ambiguous.is_some() { 0 } else { self.units.len() }
+        if self.ambiguous.is_some() {
+            0
+        } else {
+            self.units.len()
+        }
     }
 
     /// Two runs that share their group and unit, if any: the case's samples cannot be told

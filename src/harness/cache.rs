@@ -165,7 +165,13 @@ impl Cache {
             return RunResult { spec, result, arrays: rec.arrays, wall_s: rec.wall_s, cached: true };
         }
         if self.read_only {
-            return RunResult { spec, result: Err(NOT_CACHED.into()), arrays: Arrays::new(), wall_s: 0.0, cached: false };
+            return RunResult {
+                spec,
+                result: Err(NOT_CACHED.into()),
+                arrays: Arrays::new(),
+                wall_s: 0.0,
+                cached: false,
+            };
         }
         let start = Instant::now();
         let (result, arrays) = match spec.job.run() {

@@ -81,9 +81,7 @@ fn points<'a>(series: &'a [&'a Series]) -> impl Iterator<Item = &'a super::Point
 /// The point with the largest (`sign` = 1) or smallest (−1) mean: (mean, se).
 fn extreme(series: &[&Series], sign: f64) -> Result<(f64, Option<f64>), String> {
     nonempty(series)?;
-    let p = points(series)
-        .max_by(|a, b| (sign * a.mean).total_cmp(&(sign * b.mean)))
-        .expect("non-empty");
+    let p = points(series).max_by(|a, b| (sign * a.mean).total_cmp(&(sign * b.mean))).expect("non-empty");
     Ok((p.mean, p.se))
 }
 
@@ -333,7 +331,8 @@ mod tests {
     #[test]
     fn statistics_carry_the_points_standard_errors() {
         // Two samples per x: se = |a − b|/2.
-        let s = Series::from_samples("y", "y", &[(1.0, 1.0), (1.0, 1.2), (2.0, 0.9), (2.0, 0.9), (3.0, 0.5), (3.0, 0.7)]);
+        let s =
+            Series::from_samples("y", "y", &[(1.0, 1.0), (1.0, 1.2), (2.0, 0.9), (2.0, 0.9), (3.0, 0.5), (3.0, 0.7)]);
         let sel = vec![&s];
         let p = |t: &str| Predicate::parse(t).unwrap().eval(&sel).unwrap();
         let m = p("all_below(2)");

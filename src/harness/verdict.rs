@@ -285,7 +285,9 @@ pub fn test_rule(e: &EntryResult, fidelity: super::Fidelity) -> Result<(), Strin
     };
     match (&e.known_deviation, e.verdict) {
         (Some(_), Verdict::Deviates) => Ok(()),
-        (Some(_), _) => Err(format!("declared deviation no longer deviates (change its `known_deviation`): {}", shown())),
+        (Some(_), _) => {
+            Err(format!("declared deviation no longer deviates (change its `known_deviation`): {}", shown()))
+        }
         (None, Verdict::Reproduced) => Ok(()),
         (None, Verdict::Inconclusive | Verdict::NotRun)
             if fidelity == super::Fidelity::Quick && e.quick_inconclusive.is_some() =>
