@@ -1,8 +1,8 @@
 //! SVG plots of a case's outcome (plotters, SVG backend only): every series as a line through
 //! its points with a marker at each and ± 1 se error bars where the points have an se; every
 //! curve as a line without markers, or as dots where the curve is a scatter or a set of
-//! positions ([`crate::harness::Curve::dots`]). The legend sits in its own panel to the right
-//! of the data area, so it never covers data.
+//! positions (the `dots` of a [`crate::harness::Curve`]). The legend sits in its own panel to
+//! the right of the data area, so it never covers data.
 
 use crate::harness::{HarnessError, Outcome, Series};
 use plotters::coord::combinators::{BindKeyPoints, IntoLogRange};
