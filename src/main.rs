@@ -593,8 +593,16 @@ fn dispatch(cmd: Command) -> Res<()> {
                 let plan = if use_full || cfg.fidelity == Fidelity::Full { &full_plans[i] } else { &quick_plans[i] };
                 results.extend(run_plans(std::slice::from_ref(case), std::slice::from_ref(plan), &cache, threads)?);
                 if use_full {
-                    // The quick runs too, so that the budget section knows the quick tier's cost.
-                    run_plans(std::slice::from_ref(case), std::slice::from_ref(&quick_plans[i]), &cache, threads)?;
+                    // The quick runs too (only those not cached; no reduction), so that the budget
+                    // section knows the quick tier's cost.
+                    let (qp, ns) = (&quick_plans[i], harness::run_namespace(case.0));
+                    let missing = cache.missing(&ns, &qp.cfg, &qp.specs);
+                    let todo: Vec<_> = qp.specs.iter().filter(|s| missing.contains(&s.label)).cloned().collect();
+                    pool(threads)?.install(|| {
+                        todo.into_par_iter().for_each(|spec| {
+                            cache.run(&ns, &qp.cfg, spec);
+                        })
+                    });
                 }
             }
             fn with<'a>(

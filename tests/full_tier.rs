@@ -5,7 +5,8 @@
 //! an undeclared one fails; *inconclusive* is a result there), and its values (4 significant
 //! figures, as the report prints them), standard errors (2), verdicts and fits are compared
 //! with the committed snapshot `tests/snapshots/full_tier__full_<id>.snap`. A changed
-//! reduction, fit, bootstrap or verdict therefore fails here. A declared case whose cache is
+//! reduction, fit, bootstrap or verdict therefore fails here, as does a committed REPORT.md
+//! whose summary row no longer shows the case's verdict. A declared case whose cache is
 //! incomplete fails, naming the runs to make (`restitution run <id> --full`).
 
 use restitution::harness::reference::{self, ReferenceData};
@@ -120,6 +121,15 @@ fn check(id: &str) {
     eprintln!("{id} (full): {} runs, reduced in {:.1} s: {}", r.total_runs, r.elapsed_s, r.overall());
     let problems: Vec<String> = r.entries.iter().filter_map(|e| test_rule(e, Fidelity::Full).err()).collect();
     assert!(problems.is_empty(), "{id} at full fidelity:\n  {}", problems.join("\n  "));
+    // The committed REPORT.md shows this verdict: a changed result needs a regenerated report.
+    let report = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("REPORT.md")).unwrap();
+    let row = report.lines().find(|l| l.starts_with(&format!("| [{id}](#{id}) |"))).unwrap_or_default();
+    assert!(
+        row.contains(&format!("| full | {} |", r.overall())),
+        "REPORT.md's summary row for {id} does not show the full-tier verdict `{}` (regenerate it with \
+         `restitution report --quick`): {row}",
+        r.overall()
+    );
     let mut settings = insta::Settings::clone_current();
     settings.set_description(format!("{id} at full fidelity: {} — {}", refdata.source, refdata.title));
     settings.set_info(&common::info(&refdata));

@@ -500,8 +500,8 @@ impl CaseResult {
     }
 
     /// The case's overall verdict, counting all verdicts: `reproduced` when every entry is;
-    /// `deviates` when an undeclared entry deviates, or when none is reproduced and one
-    /// deviates; `inconclusive` when every entry is; otherwise `partly reproduced`. Then the
+    /// `deviates` when an undeclared entry deviates, or when no entry but the harness's
+    /// [`FAILED_RUNS`] is reproduced and one deviates; `inconclusive` when every entry is; otherwise `partly reproduced`. Then the
     /// counts: `partly reproduced: 7 reproduced, 2 inconclusive, 3 deviate (declared)`.
     pub fn overall(&self) -> String {
         let (ok, _) = self.count(Verdict::Reproduced);
@@ -509,9 +509,13 @@ impl CaseResult {
         let (dev, dev_declared) = self.count(Verdict::Deviates);
         let (not_run, _) = self.count(Verdict::NotRun);
         let n = self.entries.len();
+        // The harness's failed-run check is not a claim of the text: a case whose only
+        // reproduced entry is that count has reproduced nothing.
+        let claims_ok =
+            self.entries.iter().filter(|e| e.verdict == Verdict::Reproduced && e.name != FAILED_RUNS).count();
         let label = if ok == n {
             "reproduced"
-        } else if dev > dev_declared || (ok == 0 && dev > 0) {
+        } else if dev > dev_declared || (claims_ok == 0 && dev > 0) {
             "deviates"
         } else if inc == n {
             "inconclusive"
@@ -807,6 +811,9 @@ mod tests {
         assert_eq!(c.label(), "deviates");
         assert_eq!(case_with(&[(Inconclusive, false), (Inconclusive, false)]).label(), "inconclusive");
         assert_eq!(case_with(&[(Reproduced, false)]).overall(), "reproduced: 1 reproduced");
+        let mut c = case_with(&[(Reproduced, false), (Deviates, true)]);
+        c.entries[0].name = FAILED_RUNS.into();
+        assert_eq!(c.label(), "deviates", "the failed-run count alone is not a reproduced claim");
         let c = case_with(&[(Reproduced, false), (Deviates, false)]);
         assert_eq!(c.overall(), "deviates: 1 reproduced, 1 deviate (undeclared)");
     }
