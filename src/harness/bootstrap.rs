@@ -81,6 +81,8 @@ pub struct Resampler<'a> {
     /// Two runs with the same group and unit (the case's coordinates and labels do not tell its
     /// samples apart): nothing is resampled.
     ambiguous: Option<String>,
+    /// Per unit index: the groups that have a run at it.
+    groups_of: Vec<Vec<usize>>,
 }
 
 impl<'a> Resampler<'a> {
@@ -107,7 +109,11 @@ impl<'a> Resampler<'a> {
                 Some((g, ui))
             })
             .collect();
-        Self { runs, units, slot, at, ambiguous }
+        let mut groups_of = vec![Vec::new(); units.len()];
+        for &(g, u) in at.keys() {
+            groups_of[u].push(g);
+        }
+        Self { runs, units, slot, at, ambiguous, groups_of }
     }
 
     /// How many independent units there are (0 when the runs are ambiguous, see
@@ -128,8 +134,9 @@ impl<'a> Resampler<'a> {
 
     /// Replicate `b` of the bootstrap seeded with `seed`: the runs in their order, with every
     /// run at unit u carrying the result of the run at the same other coordinates and unit π(u)
-    /// (π drawn with replacement). Where that run does not exist (a sample index used at some x
-    /// only) the run keeps its own result.
+    /// (π drawn with replacement). Where some group that has u lacks π(u) (a sample index used
+    /// at some x only, a check run at one orientation), u is not moved in this replicate, in
+    /// any group, so that runs compared at one unit stay paired.
     pub fn replicate(&self, seed: u64, b: usize) -> Vec<RunResult> {
         let mut buf = self.runs.to_vec();
         self.fill(seed, b, &mut buf);
@@ -141,7 +148,15 @@ impl<'a> Resampler<'a> {
     /// buffer, not once per replicate.
     pub fn fill(&self, seed: u64, b: usize, buf: &mut [RunResult]) {
         let mut rng = SplitMix64::new(seed ^ (b as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
-        let pi: Vec<usize> = (0..self.units.len()).map(|_| rng.below(self.units.len())).collect();
+        let mut pi: Vec<usize> = (0..self.units.len()).map(|_| rng.below(self.units.len())).collect();
+        // A unit is moved only where every group that has it also has its draw: runs that are
+        // compared with each other at one unit (a step-convergence check beside the main sweep,
+        // at one orientation only) then move together or not at all.
+        for (u, p) in pi.iter_mut().enumerate() {
+            if self.groups_of[u].iter().any(|&g| !self.at.contains_key(&(g, *p))) {
+                *p = u;
+            }
+        }
         for (i, (out, slot)) in buf.iter_mut().zip(&self.slot).enumerate() {
             let j = slot.and_then(|(g, u)| self.at.get(&(g, pi[u])).copied()).unwrap_or(i);
             let source = &self.runs[j];
@@ -231,6 +246,18 @@ mod tests {
             }
         }
         assert!((0..20).any(|b| rs.replicate(7, b) != runs));
+    }
+
+    #[test]
+    fn a_unit_that_some_group_lacks_stays_paired() {
+        // x = 0 at samples 0..5, x = 1 (a check) at sample 0 only: sample 0's runs move together.
+        let mut runs: Vec<RunResult> = (0..5).map(|s| run(0.0, s as f64, s as f64)).collect();
+        runs.push(run(1.0, 0.0, 100.0));
+        let rs = Resampler::new(&runs, "sample");
+        for b in 0..50 {
+            let r = rs.replicate(3, b);
+            assert_eq!(r[5].get("e").unwrap() - r[0].get("e").unwrap(), 100.0, "replicate {b}");
+        }
     }
 
     #[test]
