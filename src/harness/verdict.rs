@@ -220,13 +220,24 @@ pub fn evaluate(reference: &ReferenceData, outcome: &Outcome, replicates: Option
             let (se, interval) = match (&boot, point_se) {
                 (Some((v, reps)), _) => {
                     let se = super::bootstrap::sd(v).unwrap_or(0.0);
-                    r.se_from = format!(
-                        "bootstrap: {} of {} resamples of {} `{}`",
-                        v.len(),
-                        reps.outcomes.len(),
-                        reps.units,
-                        reps.unit
-                    );
+                    r.se_from = if v.iter().all(|x| *x == value) {
+                        // Every replicate gives the value itself: it does not depend on the
+                        // resampled runs (a model B entry beside a model A sweep, a count).
+                        format!(
+                            "deterministic: the same in all {} resamples of {} `{}`",
+                            v.len(),
+                            reps.units,
+                            reps.unit
+                        )
+                    } else {
+                        format!(
+                            "bootstrap: {} of {} resamples of {} `{}`",
+                            v.len(),
+                            reps.outcomes.len(),
+                            reps.units,
+                            reps.unit
+                        )
+                    };
                     let interval = if discrete {
                         r.se_from += ", central 95 %";
                         super::bootstrap::percentile_95(v).expect("non-empty")

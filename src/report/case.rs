@@ -83,7 +83,7 @@ pub(crate) fn se_short(se_from: &str) -> String {
         s
     } else if se_from.starts_with("points") {
         "pts".into()
-    } else if se_from == "deterministic" {
+    } else if se_from.starts_with("deterministic") {
         "det.".into()
     } else {
         cell(se_from)
