@@ -156,10 +156,7 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
     }
 }
 
-/// Sample sd of `v` (n − 1), `None` below two values.
-fn sd(v: &[f64]) -> Option<f64> {
-    Point::reduce(0.0, v).and_then(|p| p.sd)
-}
+use crate::harness::bootstrap::sd;
 
 fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::SceneSpec {
     match prefix {
@@ -370,8 +367,7 @@ impl Reproduction for Case {
             let pts: Vec<&Point> = s.points.iter().filter(|p| angles.contains(&p.x)).collect();
             let m: Vec<f64> = pts.iter().map(|p| p.mean).collect();
             let se: Vec<f64> = pts.iter().filter_map(|p| p.se).collect();
-            let mean_var = if se.is_empty() { 0.0 } else { se.iter().map(|e| e * e).sum::<f64>() / se.len() as f64 };
-            sd(&m).map(|sd| sd * sd - mean_var)
+            sd(&m).map(|sd| crate::harness::bootstrap::excess_variance(sd, &se))
         };
         let spread = |s: &Series, angles: &[f64]| spread_v(s, angles).map(|v| v.signum() * v.abs().sqrt());
         let mut flat = vec![];

@@ -138,23 +138,21 @@ impl Reproduction for Case {
             out.notes.push(c5::failure_note("hard wall", &t));
         }
         let m = c5::means(&e);
-        let put = |out: &mut Outcome, name: &str, value: f64, _xs: &[f64], what: String| {
+        let put = |out: &mut Outcome, name: &str, value: f64, what: String| {
             out.values.insert(name.into(), value);
             out.notes.push(format!("{name} = {value:.3}: {what}"));
         };
         if let Some((x, y)) = c5::peak(&e) {
-            put(&mut out, "e_max", y, &[x], format!("largest mean e, at Ψ₁ = {x}"));
+            put(&mut out, "e_max", y, format!("largest mean e, at Ψ₁ = {x}"));
         }
         let low: Vec<(f64, f64)> = m.iter().copied().filter(|p| p.0 < 4.0).collect();
         if low.len() >= 2 {
             let hi = low.iter().fold(f64::NEG_INFINITY, |a, p| a.max(p.1));
             let lo = low.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
-            let xs: Vec<f64> = low.iter().map(|p| p.0).collect();
             put(
                 &mut out,
                 "e_spread_below_4",
                 hi - lo,
-                &xs,
                 format!("max − min of the mean e over Ψ₁ < 4: {lo:.3} … {hi:.3}"),
             );
         }
@@ -164,10 +162,10 @@ impl Reproduction for Case {
         });
         match (m.first(), cross) {
             (Some(f), _) if f.1 >= 1.0 => {
-                put(&mut out, "psi1_cross_one", f.0, &[f.0], "the first angle already has e ≥ 1".into())
+                put(&mut out, "psi1_cross_one", f.0, "the first angle already has e ≥ 1".into())
             }
             (_, Some((x, xs))) => {
-                put(&mut out, "psi1_cross_one", x, &xs, format!("interpolated between Ψ₁ = {} and {}", xs[0], xs[1]))
+                put(&mut out, "psi1_cross_one", x, format!("interpolated between Ψ₁ = {} and {}", xs[0], xs[1]))
             }
             _ => {
                 // The claim fails: e never reaches 1 on the angles run.
@@ -176,7 +174,6 @@ impl Reproduction for Case {
                     &mut out,
                     "psi1_cross_one",
                     f64::INFINITY,
-                    &[],
                     format!("the mean e stays below 1 at every Ψ₁ run (largest mean {max:.3}): no crossing"),
                 );
             }

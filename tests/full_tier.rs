@@ -17,14 +17,8 @@ use restitution::reproductions::{self, FULL_TIER_COMMITTED};
 use serde_json::{json, Map, Value};
 use std::path::Path;
 
+#[macro_use]
 mod common;
-
-macro_rules! cases {
-    ($($id:ident),* $(,)?) => {
-        const TESTED: &[&str] = &[$(stringify!($id)),*];
-        $(#[test] fn $id() { check(stringify!($id)); })*
-    };
-}
 
 cases!(
     fig2_02,

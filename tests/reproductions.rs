@@ -19,15 +19,8 @@ use restitution::harness::{execute, Cache, Fidelity, RunConfig, Verdict};
 use restitution::reproductions;
 use serde_json::{json, Map, Value};
 
+#[macro_use]
 mod common;
-
-/// Declares one test per case and the list the guard test checks.
-macro_rules! cases {
-    ($($id:ident),* $(,)?) => {
-        const TESTED: &[&str] = &[$(stringify!($id)),*];
-        $(#[test] fn $id() { check(stringify!($id)); })*
-    };
-}
 
 cases!(
     fig2_02,

@@ -173,12 +173,9 @@ impl<'a> Resampler<'a> {
     }
 }
 
-/// Sample standard deviation of `v` (n − 1); `None` below two values.
+/// Sample standard deviation of `v` (n − 1, [`super::Point::reduce`]); `None` below two values.
 pub fn sd(v: &[f64]) -> Option<f64> {
-    (v.len() >= 2).then(|| {
-        let m = v.iter().sum::<f64>() / v.len() as f64;
-        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
-    })
+    super::Point::reduce(0.0, v).and_then(|p| p.sd)
 }
 
 /// The central 95 % percentile interval [q(2.5 %), q(97.5 %)] of `v` (nearest-rank); `None`
@@ -200,8 +197,14 @@ pub fn noise_corrected(rms: f64, se: &[f64]) -> f64 {
     if se.is_empty() {
         return rms;
     }
-    let mean_var = se.iter().map(|s| s * s).sum::<f64>() / se.len() as f64;
-    (rms * rms - mean_var).max(0.0).sqrt()
+    excess_variance(rms, se).max(0.0).sqrt()
+}
+
+/// rms² − ⟨se²⟩, the variance that the points' own standard errors do not explain; it may be
+/// negative (a spread of pure noise), which [`noise_corrected`] floors at 0.
+pub fn excess_variance(rms: f64, se: &[f64]) -> f64 {
+    let mean_var = if se.is_empty() { 0.0 } else { se.iter().map(|s| s * s).sum::<f64>() / se.len() as f64 };
+    rms * rms - mean_var
 }
 
 #[cfg(test)]

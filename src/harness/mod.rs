@@ -423,8 +423,8 @@ impl Plan {
 
 /// Whether the case's runs are the same at both fidelities (quick = full).
 pub fn same_at_both_fidelities(case: &dyn Reproduction, seed: u64) -> bool {
-    let at = |f| case.runs(&RunConfig { seed, ..RunConfig::new(f) });
-    at(Fidelity::Quick) == at(Fidelity::Full)
+    let at = |f| Plan::of(case, &RunConfig { seed, ..RunConfig::new(f) });
+    same_plans(&at(Fidelity::Quick), &at(Fidelity::Full))
 }
 
 /// Whether two plans of one case (its quick and full ones) list the same runs.

@@ -2,6 +2,16 @@
 //! What the quick and the full-tier reproduction tests share: the snapshot header (the
 //! reference), and the rule that rounds a snapshotted value to what it resolves.
 
+/// Declares one test per case id, each calling the including file's `check(id)`, and the
+/// list `TESTED` its guard test compares with the cases that should be there.
+#[macro_export]
+macro_rules! cases {
+    ($($id:ident),* $(,)?) => {
+        const TESTED: &[&str] = &[$(stringify!($id)),*];
+        $(#[test] fn $id() { check(stringify!($id)); })*
+    };
+}
+
 use restitution::harness::reference::ReferenceData;
 use restitution::harness::stats::round_resolved;
 use restitution::harness::EntryResult;
