@@ -76,6 +76,21 @@ impl ParamError {
     }
 }
 
+/// Parses JSON text into `T`. A wrong type, a missing or unknown field or a number out of
+/// range is reported with the path of the field that failed (`bodies[0].velocity[1]`,
+/// through [`serde_path_to_error`]); a syntax error of the whole text is named `what`.
+/// Both carry serde_json's line and column.
+pub fn from_json<T: serde::de::DeserializeOwned>(text: &str, what: &str) -> Result<T, ParamError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let name = if path.is_empty() || path == "." { what.to_string() } else { path };
+        ParamError::new(name, e.into_inner().to_string())
+    })?;
+    de.end().map_err(|e| ParamError::new(what, e.to_string()))?;
+    Ok(value)
+}
+
 /// Any error of a simulation: bad input, or a run that went unstable.
 #[derive(Debug, Error)]
 pub enum SimError {
@@ -88,6 +103,26 @@ pub enum SimError {
     /// The run went unstable.
     #[error(transparent)]
     BlowUp(#[from] BlowUp),
+    /// An impact run cannot reach the wall: nothing closes the gap between the impactor and
+    /// anything it interacts with (checked at t = 0, before any step).
+    #[error("the impactor `{body}` can never reach the wall: {why}")]
+    NeverReaches {
+        /// The impactor's name.
+        body: String,
+        /// Why (its velocity and the forces on it).
+        why: String,
+    },
+    /// An impact run would start with the impactor already inside a wall's range, so the
+    /// velocity before the impact could not be measured.
+    #[error("the impactor `{body}` starts inside the range of {what} at t = 0 ({detail}); start it higher")]
+    StartsInContact {
+        /// The impactor's name.
+        body: String,
+        /// Which interaction (`interactions[k]`-like description).
+        what: String,
+        /// Where.
+        detail: String,
+    },
     /// An impact run reached its time limit before the body left the wall.
     #[error("no separation within t_max = {t_max} R/c (the body {}); raise stop.t_max", if *touched { "touched the wall but did not leave it" } else { "never reached the wall" })]
     NoSeparation {

@@ -4,13 +4,15 @@ use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use restitution::error::ParamError;
-use restitution::harness::cache::write_atomic;
+use restitution::harness::cache::{check_writable, write_atomic};
 use restitution::harness::reference::{self, ReferenceData};
 use restitution::harness::verdict::{fmt_band, fmt_num};
 use restitution::harness::{self, Cache, CaseResult, Fidelity, HarnessError, Job, Reproduction, RunConfig};
 use restitution::integrate::Method;
 use restitution::scene::{presets, SceneSpec};
 use restitution::{report, reproductions};
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -22,6 +24,21 @@ use std::time::Instant;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+}
+
+/// Most samples per point `run --samples` takes.
+const MAX_SAMPLES: usize = 10_000;
+/// Most worker threads `--threads` takes.
+const MAX_THREADS: usize = 256;
+/// Most points of a `theory --grid`.
+const MAX_GRID: usize = 1_000_000;
+/// Most steps per repeat, and repeats, of `bench`.
+const MAX_BENCH: (u64, usize) = (10_000_000, 1000);
+
+/// A whole number ≥ 0 (clap value parser; a negative value is parsed here, not taken for a
+/// flag, so the message names the option).
+fn whole<T: std::str::FromStr>(s: &str) -> Result<T, String> {
+    s.trim().parse().map_err(|_| format!("`{s}` is not a whole number ≥ 0"))
 }
 
 #[derive(Subcommand)]
@@ -44,8 +61,8 @@ enum Command {
         /// Where to write the report (figures go to `figures/` beside it).
         #[arg(long, default_value = "REPORT.md")]
         out: PathBuf,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
+        /// Worker threads, 1 to 256 (default: all cores).
+        #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
         threads: Option<usize>,
     },
     /// Run one custom impact scene (a JSON file, or `-` for standard input; see README) and
@@ -77,11 +94,11 @@ enum Command {
         /// Poisson's ratio ν, in (−1, 1).
         #[arg(long, allow_hyphen_values = true)]
         nu: f64,
-        /// Largest angular order n.
-        #[arg(long)]
+        /// Largest angular order n, at most 200.
+        #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
         nmax: usize,
-        /// Largest radial index l (lmax + 1 roots per n).
-        #[arg(long)]
+        /// Largest radial index l (lmax + 1 roots per n), at most 10000.
+        #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
         lmax: usize,
         /// JSON output: {"nu", "modes": [{"n", "l", "kR", "omega_R_over_c"}]}.
         #[arg(long)]
@@ -100,19 +117,19 @@ enum Command {
         #[arg(long, default_value = "results")]
         cache: PathBuf,
         /// Rerun up to this many failed and this many completed runs per case.
-        #[arg(long, default_value_t = 2)]
+        #[arg(long, default_value_t = 2, allow_hyphen_values = true, value_parser = whole::<usize>)]
         sample: usize,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
+        /// Worker threads, 1 to 256 (default: all cores).
+        #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
         threads: Option<usize>,
     },
     /// Benchmark the hot loop on one core.
     Bench {
-        /// Steps per timed repeat.
-        #[arg(long, default_value_t = 2000)]
+        /// Steps per timed repeat, 1 to 10⁷.
+        #[arg(long, default_value_t = 2000, allow_hyphen_values = true, value_parser = whole::<u64>)]
         steps: u64,
-        /// Timed repeats (the median is reported).
-        #[arg(long, default_value_t = 5)]
+        /// Timed repeats (the median is reported), 1 to 1000.
+        #[arg(long, default_value_t = 5, allow_hyphen_values = true, value_parser = whole::<usize>)]
         repeats: usize,
         /// JSON output: {"cases": [...]}.
         #[arg(long)]
@@ -148,14 +165,15 @@ struct RunArgs {
     ids: Vec<String>,
     #[command(flatten)]
     fidelity: FidelityArgs,
-    /// Samples per point (orientations, lattices, thermal states) instead of the fidelity's own.
-    #[arg(long)]
+    /// Samples per point (orientations, lattices, thermal states) instead of the fidelity's
+    /// own, 1 to 10000.
+    #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
     samples: Option<usize>,
-    /// Base seed.
-    #[arg(long, default_value_t = 1)]
+    /// Base seed, 0 to 2⁶⁴ − 1.
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = whole::<u64>)]
     seed: u64,
-    /// Worker threads (default: all cores). Results do not depend on it.
-    #[arg(long)]
+    /// Worker threads, 1 to 256 (default: all cores). Results do not depend on it.
+    #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
     threads: Option<usize>,
     /// Write the results as JSON to this file (an object for one id, an array for several).
     #[arg(long)]
@@ -197,43 +215,43 @@ enum Preset {
     /// Model A (Ch. 2.1.1): the triangular disk on the potential wall.
     ModelA {
         /// Impact speed, c.
-        #[arg(long, default_value_t = 0.1)]
+        #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
         v: f64,
         /// Orientation θ, rad.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
         theta: f64,
         /// Wall stiffness a0, 1/R.
-        #[arg(long, default_value_t = 500.0)]
+        #[arg(long, default_value_t = 500.0, allow_hyphen_values = true)]
         a0: f64,
         /// R / d0 (20 gives 1459 points).
-        #[arg(long, default_value_t = 20.0)]
+        #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
         radius_over_d0: f64,
         /// Integrator: rk4, velocity_verlet, forest_ruth, pefrl, respa<K> (r-RESPA, K fast substeps).
         #[arg(long, default_value = "rk4")]
         integrator: String,
         /// Time step, R/c (default: the dissertation's 1.6e-3 sqrt(m/κ)).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         dt: Option<f64>,
     },
     /// The oblique random disk–wall scene of Ch. 4.1.
     Oblique {
         /// Incidence angle γ from the normal, degrees.
-        #[arg(long, default_value_t = 30.0)]
+        #[arg(long, default_value_t = 30.0, allow_hyphen_values = true)]
         gamma_deg: f64,
         /// Normal speed, c.
-        #[arg(long, default_value_t = 0.1)]
+        #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
         v_n: f64,
         /// Disk points.
-        #[arg(long, default_value_t = 1600)]
+        #[arg(long, default_value_t = 1600, allow_hyphen_values = true, value_parser = whole::<usize>)]
         n_disk: usize,
         /// Wall points.
-        #[arg(long, default_value_t = 1600)]
+        #[arg(long, default_value_t = 1600, allow_hyphen_values = true, value_parser = whole::<usize>)]
         n_wall: usize,
         /// Surface roughness δ, R.
-        #[arg(long, default_value_t = 0.03)]
+        #[arg(long, default_value_t = 0.03, allow_hyphen_values = true)]
         roughness: f64,
         /// Seed of the lattices and roughness.
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = whole::<u64>)]
         seed: u64,
     },
 }
@@ -242,14 +260,45 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match dispatch(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader of standard output went away (`| head`): end quietly, status 0.
+        Err(e) if e.is::<ClosedStdout>() => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            let _ = writeln!(std::io::stderr(), "error: {e}");
             ExitCode::FAILURE
         }
     }
 }
 
 type Res<T> = Result<T, Box<dyn std::error::Error>>;
+
+/// Standard output was closed by its reader (a broken pipe): not an error of the command.
+#[derive(Debug)]
+struct ClosedStdout;
+
+impl std::fmt::Display for ClosedStdout {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("standard output was closed")
+    }
+}
+
+impl std::error::Error for ClosedStdout {}
+
+/// Writes `text` to standard output and flushes it. A broken pipe is [`ClosedStdout`]; any
+/// other failure (a full disk) is an error that says so.
+fn emit(text: &str) -> Res<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(Box::new(ClosedStdout)),
+        Err(e) => Err(format!("cannot write to standard output: {e}").into()),
+    }
+}
+
+/// `writeln!` into a `String` (which cannot fail).
+macro_rules! line {
+    ($o:expr) => { $o.push('\n') };
+    ($o:expr, $($t:tt)*) => {{ let _ = writeln!($o, $($t)*); }};
+}
 
 fn positive(name: &str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() && v > 0.0 {
@@ -269,11 +318,11 @@ fn read_text(path: &Path) -> Res<String> {
 
 /// The cases named by `ids` (all checked before anything runs), and their reference data.
 fn resolve(ids: &[String]) -> Res<Vec<(&'static dyn Reproduction, ReferenceData)>> {
-    let cases: Vec<&'static dyn Reproduction> = if ids.iter().any(|i| i == "all") {
-        reproductions::all()
-    } else {
-        ids.iter().map(|i| reproductions::find(i)).collect::<Result<_, _>>()?
-    };
+    // Every id is checked, `all` or not: `run all bogus` is an error, not `run all`.
+    let named: Vec<&'static dyn Reproduction> =
+        ids.iter().filter(|i| *i != "all").map(|i| reproductions::find(i)).collect::<Result<_, _>>()?;
+    let cases: Vec<&'static dyn Reproduction> =
+        if ids.iter().any(|i| i == "all") { reproductions::all() } else { named };
     let dir = reference::default_dir();
     Ok(cases.into_iter().map(|c| ReferenceData::load(&dir, c.id()).map(|r| (c, r))).collect::<Result<_, _>>()?)
 }
@@ -281,8 +330,8 @@ fn resolve(ids: &[String]) -> Res<Vec<(&'static dyn Reproduction, ReferenceData)
 fn pool(threads: Option<usize>) -> Res<rayon::ThreadPool> {
     let mut b = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
-        if n == 0 {
-            return Err(ParamError::new("--threads", "must be at least 1").into());
+        if !(1..=MAX_THREADS).contains(&n) {
+            return Err(ParamError::new("--threads", format!("must be 1 to {MAX_THREADS}, got {n}")).into());
         }
         b = b.num_threads(n);
     }
@@ -324,7 +373,7 @@ fn run_plans(
         bar.finish_and_clear();
         if let Ok(r) = &res {
             if let Err(e) = cache.store_case(r) {
-                eprintln!("warning: {e}");
+                let _ = writeln!(std::io::stderr(), "warning: {e}");
             }
         }
         out.push(res);
@@ -332,8 +381,10 @@ fn run_plans(
     Ok(out)
 }
 
-fn print_table(r: &CaseResult) {
-    println!(
+fn table(r: &CaseResult) -> String {
+    let mut o = String::new();
+    line!(
+        o,
         "{} ({}): {}  [{} runs, {} cached, {:.1} s run time, {:.1} s elapsed]",
         r.id,
         r.fidelity,
@@ -343,10 +394,11 @@ fn print_table(r: &CaseResult) {
         r.wall_s,
         r.elapsed_s
     );
-    println!("  {:<22} {:<28} {:>12} {:>10} {:>24}  verdict", "entry", "check", "value", "± se", "band");
+    line!(o, "  {:<22} {:<28} {:>12} {:>10} {:>24}  verdict", "entry", "check", "value", "± se", "band");
     for e in &r.entries {
         let known = if e.known_deviation.is_some() { " (known deviation)" } else { "" };
-        println!(
+        line!(
+            o,
             "  {:<22} {:<28} {:>12} {:>10} {:>24}  {}{known}{}",
             e.name,
             e.check,
@@ -362,11 +414,12 @@ fn print_table(r: &CaseResult) {
         );
     }
     for (k, f) in &r.fits {
-        println!("  fit {k} = {} ± {}", fmt_num(Some(f.value)), fmt_num(Some(f.stderr)));
+        line!(o, "  fit {k} = {} ± {}", fmt_num(Some(f.value)), fmt_num(Some(f.stderr)));
     }
     for (label, why) in &r.failures {
-        println!("  FAILED run {label}: {why}");
+        line!(o, "  FAILED run {label}: {why}");
     }
+    o
 }
 
 /// Parses `from:to:n` (finite from ≤ to, from < to unless n = 1, n ≥ 1).
@@ -385,10 +438,11 @@ fn parse_grid(text: &str) -> Result<Vec<f64>, ParamError> {
         }
     };
     let (from, to) = (num("from", from)?, num("to", to)?);
-    let n: usize = n.trim().parse().map_err(|_| bad(format!("n `{n}` is not a whole number")))?;
-    if n < 1 {
-        return Err(bad("n must be at least 1".into()));
+    let n: u64 = n.trim().parse().map_err(|_| bad(format!("n `{n}` is not a whole number")))?;
+    if n < 1 || n > MAX_GRID as u64 {
+        return Err(bad(format!("n = {n} must be 1 to {MAX_GRID}")));
     }
+    let n = n as usize;
     if from > to || (from == to && n > 1) {
         return Err(bad(format!("from {from} must be below to {to}")));
     }
@@ -460,14 +514,15 @@ fn theory_command(a: TheoryArgs) -> Res<()> {
     let catalog = restitution::theory::catalog();
     if a.list {
         if a.json {
-            println!("{}", serde_json::to_string_pretty(&catalog)?);
-            return Ok(());
+            return emit(&format!("{}\n", serde_json::to_string_pretty(&catalog)?));
         }
+        let mut o = String::new();
         for c in &catalog {
-            println!("{}  —  {}", c.name, c.description);
-            println!("    argument: {} ({})", c.argument.name, c.argument.unit);
+            line!(o, "{}  —  {}", c.name, c.description);
+            line!(o, "    argument: {} ({})", c.argument.name, c.argument.unit);
             for p in &c.params {
-                println!(
+                line!(
+                    o,
                     "    --{:<14} default {:<10} {:<10} {}",
                     p.name.replace('_', "-"),
                     p.default,
@@ -476,7 +531,7 @@ fn theory_command(a: TheoryArgs) -> Res<()> {
                 );
             }
         }
-        return Ok(());
+        return emit(&o);
     }
     if a.params.iter().any(|t| t == "--help" || t == "-h") {
         let mut cmd = <Cli as clap::CommandFactory>::command();
@@ -501,48 +556,56 @@ fn theory_command(a: TheoryArgs) -> Res<()> {
     let xs = parse_grid(grid)?;
     let out = restitution::theory::evaluate(curve.name, &req.params, &xs)?;
     if req.json {
-        println!("{}", serde_json::to_string(&out)?);
-    } else {
-        let head = format!("{} ({})", curve.argument.name, curve.argument.unit);
-        println!("{head:>20} {:>22}{}", curve.name, if out.regime.is_some() { "  regime" } else { "" });
-        for (i, (x, y)) in out.x.iter().zip(&out.y).enumerate() {
-            let regime = out.regime.as_ref().map_or(String::new(), |r| format!("  {}", r[i]));
-            println!("{x:>20.6e} {y:>22.12e}{regime}");
-        }
+        return emit(&format!("{}\n", serde_json::to_string(&out)?));
     }
-    Ok(())
+    let mut o = String::new();
+    let head = format!("{} ({})", curve.argument.name, curve.argument.unit);
+    line!(o, "{head:>20} {:>22}{}", curve.name, if out.regime.is_some() { "  regime" } else { "" });
+    for (i, (x, y)) in out.x.iter().zip(&out.y).enumerate() {
+        let regime = out.regime.as_ref().map_or(String::new(), |r| format!("  {}", r[i]));
+        line!(o, "{x:>20.6e} {y:>22.12e}{regime}");
+    }
+    emit(&o)
 }
 
 fn dispatch(cmd: Command) -> Res<()> {
     match cmd {
         Command::List { cache } => {
             let cache = Cache::at(cache);
-            println!("{:<9} {:<44} status of the last run", "id", "title");
+            let mut o = String::new();
+            line!(o, "{:<9} {:<44} status of the last run", "id", "title");
             for c in reproductions::all() {
-                let last = [Fidelity::Full, Fidelity::Quick]
-                    .iter()
-                    .filter_map(|&f| cache.load_case(c.id(), f))
-                    .next()
-                    .map_or("never run".to_string(), |r| {
-                        format!("{} ({}, {:.0} s)", r.overall(), r.fidelity, r.wall_s)
-                    });
-                println!("{:<9} {:<44} {last}", c.id(), c.title());
+                let mut last = "never run".to_string();
+                for f in [Fidelity::Full, Fidelity::Quick] {
+                    match cache.load_case_checked(c.id(), f) {
+                        Ok(None) => continue,
+                        Ok(Some(r)) => last = format!("{} ({}, {:.0} s)", r.overall(), r.fidelity, r.wall_s),
+                        Err(e) => last = format!("unreadable ({e})"),
+                    }
+                    break;
+                }
+                line!(o, "{:<9} {:<44} {last}", c.id(), c.title());
             }
+            emit(&o)?;
         }
         Command::Run(a) => {
             let cases = resolve(&a.ids)?;
-            if a.samples == Some(0) {
-                return Err(ParamError::new("--samples", "must be at least 1").into());
+            if let Some(n) = a.samples.filter(|n| !(1..=MAX_SAMPLES).contains(n)) {
+                return Err(ParamError::new("--samples", format!("must be 1 to {MAX_SAMPLES}, got {n}")).into());
+            }
+            if let Some(p) = &a.json {
+                check_writable(p).map_err(|e| ParamError::new("--json", e.to_string()))?;
             }
             let cfg = RunConfig { fidelity: a.fidelity.get(), samples: a.samples, seed: a.seed };
             let cache = if a.no_cache { Cache::none() } else { Cache::at(&a.cache) };
             let results = run_cases(&cases, &cfg, &cache, a.threads)?;
             let mut failures = Vec::new();
             let mut json = Vec::new();
+            let mut o = String::new();
             for (res, (case, _)) in results.iter().zip(&cases) {
                 match res {
                     Ok(r) => {
-                        print_table(r);
+                        o.push_str(&table(r));
                         json.push(r.summary_json());
                         let undeclared: Vec<&str> = r
                             .entries
@@ -555,7 +618,7 @@ fn dispatch(cmd: Command) -> Res<()> {
                         }
                     }
                     Err(e) => {
-                        println!("{}: ERROR {e}", case.id());
+                        line!(o, "{}: ERROR {e}", case.id());
                         failures.push(format!("{}: {e}", case.id()));
                     }
                 }
@@ -564,6 +627,7 @@ fn dispatch(cmd: Command) -> Res<()> {
                 let v = if json.len() == 1 { json.pop().expect("one") } else { serde_json::Value::Array(json) };
                 write_atomic(&p, &serde_json::to_string_pretty(&v)?)?;
             }
+            emit(&o)?;
             if !failures.is_empty() {
                 return Err(format!(
                     "{} case(s) could not be reduced{}:\n  {}",
@@ -575,6 +639,8 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
         }
         Command::Report { fidelity, cache, out, threads } => {
+            check_writable(&out).map_err(|e| ParamError::new("--out", e.to_string()))?;
+            pool(threads)?;
             let cases = resolve(&["all".into()])?;
             let cfg = RunConfig::new(fidelity.get());
             let cache = Cache::at(&cache);
@@ -633,30 +699,74 @@ fn dispatch(cmd: Command) -> Res<()> {
             };
             let command = format!("restitution report --{}", cfg.fidelity);
             let written = report::write(&out, &cases, &results, &cfg, &command, &budget)?;
-            println!("wrote {} and {} figure(s)", out.display(), written);
+            emit(&format!("wrote {} and {} figure(s)\n", out.display(), written))?;
         }
         Command::Scene { file, json, impactor } => {
+            // The output path is checked before the run, so a bad one costs nothing.
+            if let Some(p) = &json {
+                check_writable(p).map_err(|e| ParamError::new("--json", e.to_string()))?;
+            }
             let spec = SceneSpec::from_json(&read_text(&file)?).map_err(|e| format!("{}: {e}", file.display()))?;
+            spec.validate_run().map_err(|e| format!("{}: {e}", file.display()))?;
+            if spec.body(&impactor).is_none() {
+                let names: Vec<&str> = spec.bodies.iter().map(|b| b.name.as_str()).collect();
+                return Err(ParamError::new(
+                    "--impactor",
+                    format!("no body is named `{impactor}`; the scene has {}", names.join(", ")),
+                )
+                .into());
+            }
             let start = Instant::now();
             let job = Job::Impact { scene: Box::new(spec), impactor, record_every: 1000, positions: false };
-            let (o, _) = job.run()?;
+            // Progress on standard error (drawn only on a terminal): fraction of stop.t_max.
+            let bar = ProgressBar::new(1000).with_style(
+                ProgressStyle::with_template(
+                    "scene [{elapsed_precise}] {bar:30} t/t_max {percent}%  (ETA to t_max {eta})",
+                )
+                .expect("valid template"),
+            );
+            let result = job.run_observed(&mut |f| bar.set_position((f.clamp(0.0, 1.0) * 1000.0) as u64));
+            bar.finish_and_clear();
+            let (o, _) = result?;
             let v = serde_json::json!({
                 "e": o.get("e"), "beta": o.get("beta"), "mu": o.get("mu"),
                 "contact_time": o.get("t_contact"), "energy_error": o.get("energy_error"),
                 "wall_s": start.elapsed().as_secs_f64(), "observables": o,
             });
             let text = serde_json::to_string_pretty(&v)?;
+            // Standard output first: a file that cannot be written does not lose the result.
+            let shown = emit(&format!("{text}\n"));
             if let Some(p) = json {
-                write_atomic(&p, &text)?;
+                write_atomic(&p, &text).map_err(|e| ParamError::new("--json", e.to_string()))?;
             }
-            println!("{text}");
+            shown?;
         }
         Command::Preset { preset } => {
             let spec = match preset {
                 Preset::ModelA { v, theta, a0, radius_over_d0, integrator, dt } => {
                     positive("--v", v)?;
                     positive("--a0", a0)?;
-                    positive("--radius-over-d0", radius_over_d0)?;
+                    if !(radius_over_d0.is_finite() && radius_over_d0 >= 1.0) {
+                        return Err(ParamError::new(
+                            "--radius-over-d0",
+                            format!("must be finite and at least 1 (a smaller disk has no bond), got {radius_over_d0}"),
+                        )
+                        .into());
+                    }
+                    let points = restitution::scene::spec::triangular_disk_points(radius_over_d0);
+                    if points > restitution::scene::spec::MAX_POINTS {
+                        return Err(ParamError::new(
+                            "--radius-over-d0",
+                            format!(
+                                "{radius_over_d0} gives ≈ {points:.3e} points, more than the limit of {:.0e}",
+                                restitution::scene::spec::MAX_POINTS
+                            ),
+                        )
+                        .into());
+                    }
+                    if !theta.is_finite() {
+                        return Err(ParamError::new("--theta", format!("must be finite, got {theta}")).into());
+                    }
                     let m = Method::parse(&integrator).ok_or_else(|| {
                         ParamError::new(
                             "--integrator",
@@ -674,25 +784,45 @@ fn dispatch(cmd: Command) -> Res<()> {
                         );
                     }
                     positive("--v-n", v_n)?;
+                    if !(roughness.is_finite() && roughness >= 0.0) {
+                        return Err(ParamError::new(
+                            "--roughness",
+                            format!("must be non-negative and finite, got {roughness}"),
+                        )
+                        .into());
+                    }
+                    let max = restitution::scene::spec::MAX_POINTS;
+                    for (flag, n, min) in [("--n-disk", n_disk, 3), ("--n-wall", n_wall, 4)] {
+                        if n < min || n as f64 > max {
+                            return Err(
+                                ParamError::new(flag, format!("must be {min} to {max:.0e} points, got {n}")).into()
+                            );
+                        }
+                    }
                     presets::oblique_ch4(gamma_deg.to_radians(), v_n, n_disk, n_wall, roughness, seed)
                 }
             };
-            spec.validate()?;
-            println!("{}", serde_json::to_string_pretty(&spec)?);
+            // What a preset prints, `scene` runs: the limits and a full build are checked here.
+            let rejected = |e: &dyn std::fmt::Display| format!("the preset's scene would be rejected: {e}");
+            spec.validate_run().map_err(|e| rejected(&e))?;
+            spec.build().map_err(|e| rejected(&e))?;
+            emit(&format!("{}\n", serde_json::to_string_pretty(&spec)?))?;
         }
         Command::Theory(a) => theory_command(a)?,
         Command::Modes { nu, nmax, lmax, json } => {
             let table = restitution::modal::mode_table(nu, nmax, lmax)
                 .map_err(|e| ParamError::new(format!("--{}", e.name), e.reason))?;
+            let mut o = String::new();
             if json {
-                println!("{}", serde_json::to_string(&table)?);
+                line!(o, "{}", serde_json::to_string(&table)?);
             } else {
-                println!("ν = {}", table.nu);
-                println!("{:>4} {:>4} {:>22} {:>22}", "n", "l", "kR", "omega R/c");
+                line!(o, "ν = {}", table.nu);
+                line!(o, "{:>4} {:>4} {:>22} {:>22}", "n", "l", "kR", "omega R/c");
                 for m in &table.modes {
-                    println!("{:>4} {:>4} {:>22.15} {:>22.15}", m.n, m.l, m.kr, m.omega_r_over_c);
+                    line!(o, "{:>4} {:>4} {:>22.15} {:>22.15}", m.n, m.l, m.kr, m.omega_r_over_c);
                 }
             }
+            emit(&o)?;
         }
         Command::VerifyCache { ids, fidelity, cache, sample, threads } => {
             let cases = resolve(&ids)?;
@@ -700,7 +830,10 @@ fn dispatch(cmd: Command) -> Res<()> {
             let cfg = RunConfig::new(fidelity.get());
             let pool = pool(threads)?;
             let mut bad = 0;
-            println!("{:<14} {:>7} {:>7} {:>7} {:>9}  result", "case", "planned", "cached", "checked", "rerun s");
+            emit(&format!(
+                "{:<14} {:>7} {:>7} {:>7} {:>9}  result\n",
+                "case", "planned", "cached", "checked", "rerun s"
+            ))?;
             for (case, _) in &cases {
                 let r = pool.install(|| restitution::harness::verify::verify_case(*case, &cfg, &cache, sample));
                 let verdict = if r.mismatches.is_empty() {
@@ -708,7 +841,9 @@ fn dispatch(cmd: Command) -> Res<()> {
                 } else {
                     format!("{} differ", r.mismatches.len())
                 };
-                println!(
+                let mut o = String::new();
+                line!(
+                    o,
                     "{:<14} {:>7} {:>7} {:>7} {:>9.1}  {verdict}",
                     case.id(),
                     r.planned,
@@ -717,8 +852,9 @@ fn dispatch(cmd: Command) -> Res<()> {
                     r.rerun_s
                 );
                 for (label, what) in &r.mismatches {
-                    println!("    {label}: {what}");
+                    line!(o, "    {label}: {what}");
                 }
+                emit(&o)?;
                 bad += r.mismatches.len();
             }
             if bad > 0 {
@@ -726,19 +862,32 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
         }
         Command::Bench { steps, repeats, json } => {
-            if steps == 0 || repeats == 0 {
-                return Err(ParamError::new("--steps/--repeats", "must be at least 1").into());
+            if !(1..=MAX_BENCH.0).contains(&steps) {
+                return Err(ParamError::new("--steps", format!("must be 1 to {}, got {steps}", MAX_BENCH.0)).into());
+            }
+            if !(1..=MAX_BENCH.1).contains(&repeats) {
+                return Err(ParamError::new("--repeats", format!("must be 1 to {}, got {repeats}", MAX_BENCH.1)).into());
             }
             let cases = restitution::bench::run(steps, repeats)?;
+            let mut o = String::new();
             if json {
-                println!("{}", serde_json::json!({ "cases": cases }));
+                line!(o, "{}", serde_json::json!({ "cases": cases }));
             } else {
-                println!(
+                line!(
+                    o,
                     "{:<30} {:<16} {:>7} {:>8} {:>7} {:>10} {:>12} {:>14}",
-                    "case", "integrator", "points", "springs", "steps", "ns/spring", "ns/pt-step", "pt-steps/s"
+                    "case",
+                    "integrator",
+                    "points",
+                    "springs",
+                    "steps",
+                    "ns/spring",
+                    "ns/pt-step",
+                    "pt-steps/s"
                 );
                 for c in cases {
-                    println!(
+                    line!(
+                        o,
                         "{:<30} {:<16} {:>7} {:>8} {:>7} {:>10.3} {:>12.3} {:>14.4e}",
                         c.name,
                         c.integrator,
@@ -751,6 +900,7 @@ fn dispatch(cmd: Command) -> Res<()> {
                     );
                 }
             }
+            emit(&o)?;
         }
     }
     Ok(())

@@ -89,11 +89,34 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<(), HarnessError> {
     }
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&tmp, text).map_err(io)?;
+    std::fs::write(&tmp, text).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io(e)
+    })?;
     std::fs::rename(&tmp, path).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         io(e)
     })
+}
+
+/// Checks that [`write_atomic`] can write `path` (its directory exists or can be made, it
+/// is not a directory, a file can be created beside it), without touching `path` itself:
+/// a command checks its output path before it spends time computing what goes there.
+pub fn check_writable(path: &Path) -> Result<(), HarnessError> {
+    let io = |e: std::io::Error| HarnessError::Io { path: path.to_path_buf(), reason: e.to_string() };
+    if path.is_dir() {
+        return Err(HarnessError::Io { path: path.to_path_buf(), reason: "is a directory".into() });
+    }
+    if path.file_name().is_none() {
+        return Err(HarnessError::Io { path: path.to_path_buf(), reason: "has no file name".into() });
+    }
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let probe = path.with_file_name(format!(".{}.probe.tmp", std::process::id()));
+    std::fs::write(&probe, "").map_err(io)?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
 }
 
 impl Cache {
@@ -195,7 +218,8 @@ impl Cache {
             };
             let text = serde_json::to_string_pretty(&rec).expect("records serialise");
             if let Err(e) = write_atomic(&path, &text) {
-                eprintln!("warning: result not cached: {e}");
+                use std::io::Write;
+                let _ = writeln!(std::io::stderr(), "warning: result not cached: {e}");
             }
         }
         RunResult { spec, result, arrays, wall_s, cached: false }
@@ -244,8 +268,19 @@ impl Cache {
 
     /// The last stored execution of a case at a fidelity.
     pub fn load_case(&self, id: &str, fidelity: Fidelity) -> Option<CaseResult> {
-        let text = std::fs::read_to_string(self.case_path(id, fidelity)?).ok()?;
-        serde_json::from_str(&text).ok()
+        self.load_case_checked(id, fidelity).ok().flatten()
+    }
+
+    /// As [`Cache::load_case`], telling a case never stored (`Ok(None)`) from one whose
+    /// `case.json` cannot be read or parsed (`Err`, with the path and the reason).
+    pub fn load_case_checked(&self, id: &str, fidelity: Fidelity) -> Result<Option<CaseResult>, String> {
+        let Some(path) = self.case_path(id, fidelity) else { return Ok(None) };
+        let text = match std::fs::read_to_string(&path) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) => return Err(format!("{}: {e}", path.display())),
+        };
+        crate::error::from_json(&text, "case.json").map(Some).map_err(|e| format!("{}: {e}", path.display()))
     }
 }
 

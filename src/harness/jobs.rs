@@ -6,7 +6,7 @@ use super::{Arrays, Observables};
 use crate::error::SimError;
 use crate::forces::SpringLaw;
 use crate::modal::{CompressionRun, ImpactRun, ModalSystem, ModelB, TracePoint};
-use crate::scene::{run_impact, ImpactRecord, RunOptions, SceneSpec};
+use crate::scene::{ImpactRecord, RunOptions, SceneSpec};
 use crate::statics::band::{moduli, BandTest, Protocol};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -195,13 +195,23 @@ impl Job {
 
     /// Runs the job (on the calling thread): its scalar observables and its arrays.
     pub fn run(&self) -> Result<(Observables, Arrays), SimError> {
+        self.run_observed(&mut |_| {})
+    }
+
+    /// [`Job::run`], calling `progress` with the fraction of `stop.t_max` simulated so far,
+    /// every [`crate::scene::run::OBSERVE_EVERY`] steps (impact jobs only; the others never
+    /// call it).
+    pub fn run_observed(&self, progress: &mut dyn FnMut(f64)) -> Result<(Observables, Arrays), SimError> {
         match self {
             Job::Impact { scene, impactor, record_every, positions } => {
-                scene.validate()?;
+                scene.validate_run()?;
                 let mut sim = scene.build()?;
                 let options =
                     RunOptions { record_every: (*record_every).max(1), snapshot_every: 0, snapshots: *positions };
-                let rec = run_impact(&mut sim, impactor, &scene.stop, options)?;
+                let t_max = scene.stop.t_max;
+                let rec = crate::scene::run::run_impact_observed(&mut sim, impactor, &scene.stop, options, &mut |s| {
+                    progress(s.state.t / t_max)
+                })?;
                 let mut o = impact_observables(&rec, sim.state.len());
                 let mut arrays = Arrays::new();
                 if *positions {

@@ -150,8 +150,25 @@ pub struct Root {
 /// surface (Rayleigh-type) wave with kR ≈ n c_R/c_L, and c_R/c_L > 0.87 c_T/c_L =
 /// 0.87 √((1−ν)/2); the start is a third of that (and at most 0.05 for n ≤ 1, whose lowest
 /// elastic roots are above 1). Test `no_root_below_start` scans from 10⁻³.
+///
+/// Toward ν = ±1 the lowest roots crowd to x = 0 (x is kR in units of the longitudinal
+/// wavenumber): measured with a 10⁻⁴ grid from 10⁻⁶, the lowest root of order n ≥ 1 tends
+/// to (n + 1.46) √(1+ν) as ν → −1 and to (n + 0.35) √((1−ν)/2) as ν → 1 (n = 1: 3.05), and
+/// the n = 0 radial root to √(8 (1+ν)/(3+ν)). So the start is also at most
+/// 0.3 (n + 1) min(√(1+ν), √((1−ν)/2)), a third of those or less. That bound is above the
+/// first one for −0.97 < ν < 0.94, where the start is the first formula alone (test
+/// `extreme_poisson_ratios_lose_no_root`).
 pub fn x_start(n: u32, nu: f64) -> f64 {
-    0.05 + 0.29 * n as f64 * ((1.0 - nu) / 2.0).sqrt()
+    let s = (1.0 + nu).sqrt().min(((1.0 - nu) / 2.0).sqrt());
+    (0.05 + 0.29 * n as f64 * ((1.0 - nu) / 2.0).sqrt()).min(0.3 * (n as f64 + 1.0) * s)
+}
+
+/// The grid step for the families whose roots crowd as ν → 1: transverse waves have
+/// wavenumber x √(2/(1−ν)), so their roots are spaced ∝ √((1−ν)/2) in x. `h` was
+/// calibrated for ν ≤ 0.45 (module docs); above ν = 1/2 it is scaled by √(2 (1−ν)) (1 at
+/// ν = 1/2), keeping the same ratio of step to spacing. Below ν = 1/2 it is `h` itself.
+pub fn transverse_step(nu: f64, h: f64) -> f64 {
+    h * (2.0 * (1.0 - nu)).sqrt().min(1.0)
 }
 
 /// Subdivision factor of the local search around a minimum of |f| without sign change.
@@ -207,9 +224,10 @@ pub fn scan(f: &dyn Fn(f64) -> f64, x0: f64, x_end: f64, h: f64, max_roots: usiz
 /// grid step `h` (use [`GRID_STEP`]).
 pub fn roots_n(n: u32, nu: f64, x_max: f64, max_roots: usize, h: f64) -> Vec<Root> {
     let x0 = x_start(n, nu);
+    let ht = transverse_step(nu, h);
     if n == 0 {
         let radial = scan(&|x| radial_factor(nu, x), x0, x_max + h, h, max_roots);
-        let tors = scan(&|x| torsional_factor(nu, x), x0, x_max + h, h, max_roots);
+        let tors = scan(&|x| torsional_factor(nu, x), x0, x_max + ht, ht, max_roots);
         let mut all: Vec<(f64, RootKind)> = radial
             .into_iter()
             .map(|x| (x, RootKind::Radial))
@@ -220,7 +238,7 @@ pub fn roots_n(n: u32, nu: f64, x_max: f64, max_roots: usize, h: f64) -> Vec<Roo
         all.truncate(max_roots);
         return all.into_iter().enumerate().map(|(l, (x, kind))| Root { n, l: l as u32, x, kind }).collect();
     }
-    scan(&|x| scaled_det(n, nu, x), x0, x_max + h, h, max_roots)
+    scan(&|x| scaled_det(n, nu, x), x0, x_max + ht, ht, max_roots)
         .into_iter()
         .filter(|&x| x <= x_max)
         .enumerate()
@@ -369,6 +387,43 @@ mod tests {
                 assert!(first > 1.5 * x0, "n={n} first {first} start {x0}");
             }
         }
+    }
+
+    #[test]
+    fn extreme_poisson_ratios_lose_no_root() {
+        // Near ν = ±1 the n = 0 radial (ν → −1) and the transverse families (ν → 1) crowd
+        // toward x = 0; a scan from a tenth of the start with a 20× finer grid must give the
+        // same list (from much lower, J_n underflows and x = 0, a trivial root, shows up).
+        for nu in [-0.9999, -0.999, -0.99, 0.99, 0.999, 0.9999] {
+            let tol = if nu < -0.99 { 1e-5 } else { 1e-9 };
+            for n in [0u32, 1, 2, 5, 10, 30] {
+                let got = roots_n(n, nu, 6.0, 8, GRID_STEP);
+                let h = transverse_step(nu, GRID_STEP) / 20.0;
+                let from = x_start(n, nu) / 10.0;
+                let reference: Vec<f64> = if n == 0 {
+                    let mut all = scan(&|x| radial_factor(nu, x), from, 6.0, h, 8);
+                    all.extend(scan(&|x| torsional_factor(nu, x), from, 6.0, h, 8));
+                    all.sort_by(f64::total_cmp);
+                    all.truncate(8);
+                    all
+                } else {
+                    scan(&|x| scaled_det(n, nu, x), from, 6.0, h, 8)
+                };
+                let xs: Vec<f64> = got.iter().map(|r| r.x).collect();
+                assert_eq!(xs.len(), reference.len(), "n={n} nu={nu}: {xs:?} vs {reference:?}");
+                for (a, b) in xs.iter().zip(&reference) {
+                    // The determinant cancels near ν = −1: at ν = −0.99999 the two grids' Brent
+                    // roots differ by 1.7·10⁻⁵ relative (n = 10), at ν = −0.999 by 2.5·10⁻⁹ (n = 5).
+                    assert!((a - b).abs() < tol * b, "n={n} nu={nu}: {xs:?} vs {reference:?}");
+                }
+            }
+        }
+        // The lowest radial root at ν = −0.9999 is the small-x one, √(8 (1+ν)/(3+ν)) to O(x³).
+        let nu = -0.9999;
+        let first = roots_n(0, nu, 1.0, 1, GRID_STEP)[0];
+        assert_eq!(first.kind, RootKind::Radial);
+        let approx = (8.0 * (1.0 + nu) / (3.0 + nu)).sqrt();
+        assert!((first.x - approx).abs() < 1e-4 * approx, "{} vs {approx}", first.x);
     }
 
     #[test]

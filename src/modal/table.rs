@@ -33,9 +33,22 @@ pub struct ModeTable {
 /// Largest angular order accepted (J_n(x) stays representable on the scan grid).
 pub const NMAX_LIMIT: usize = 200;
 
+/// Largest |ν| accepted. The 2D Poisson ratio lies in (−1, 1); toward ±1 the roots crowd
+/// to kR = 0 and the determinant cancels. Test `extreme_poisson_ratios_lose_no_root` checks
+/// the scan against a 20× finer one from a tenth of its start up to |ν| = 0.9999 (roots to
+/// 10⁻⁹ relative for −0.99 ≤ ν ≤ 0.9999, 10⁻⁵ down to ν = −0.9999); beyond, at ν = −0.99999999, the
+/// lowest root of order 200 lies where J_200 underflows and would be lost.
+pub const NU_LIMIT: f64 = 0.9999;
+
 pub(crate) fn check_nu(nu: f64) -> Result<(), ParamError> {
-    if !(nu.is_finite() && nu > -1.0 && nu < 1.0) {
-        return Err(ParamError::new("nu", format!("{nu}: 2D Poisson ratio must lie in (−1, 1)")));
+    if !(nu.is_finite() && nu.abs() <= NU_LIMIT) {
+        return Err(ParamError::new(
+            "nu",
+            format!(
+                "{nu}: the 2D Poisson ratio must lie in (−1, 1), and the root scan is verified for \
+                 |ν| ≤ {NU_LIMIT}"
+            ),
+        ));
     }
     Ok(())
 }

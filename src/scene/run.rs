@@ -96,16 +96,37 @@ pub struct ImpactRecord {
 /// Runs until separation (or `stop.t_max`) and reduces the impact of body `impactor`.
 ///
 /// The wall normal is +ŷ (all of the dissertation's walls are horizontal).
+///
+/// # Errors
+/// [`SimError::NeverReaches`] or [`SimError::StartsInContact`] before the first step (see
+/// [`check_approach`]); a [`crate::error::BlowUp`] if a check fails; [`SimError::NoSeparation`]
+/// at `stop.t_max`.
 pub fn run_impact(
     sim: &mut Sim,
     impactor: &str,
     stop: &StopRule,
     options: RunOptions,
 ) -> Result<ImpactRecord, SimError> {
+    run_impact_observed(sim, impactor, stop, options, &mut |_| {})
+}
+
+/// Steps between two calls of the observer of [`run_impact_observed`].
+pub const OBSERVE_EVERY: u64 = 1000;
+
+/// [`run_impact`], calling `observe` with the simulation every [`OBSERVE_EVERY`] steps (a
+/// progress bar reads `sim.state.t` against `stop.t_max`). The observer cannot change the run.
+pub fn run_impact_observed(
+    sim: &mut Sim,
+    impactor: &str,
+    stop: &StopRule,
+    options: RunOptions,
+    observe: &mut dyn FnMut(&Sim),
+) -> Result<ImpactRecord, SimError> {
     let body = sim
         .body(impactor)
         .ok_or_else(|| ParamError::new("impactor", format!("no body is named `{impactor}`")))?
         .clone();
+    check_approach(sim, &body)?;
     let idx = body.range.clone();
     let every = options.record_every.max(1);
     let mut snapshots = if options.snapshots { vec![Snapshot::of(sim)] } else { vec![] };
@@ -136,6 +157,9 @@ pub fn run_impact(
     record(sim, &mut trace, &k0);
     loop {
         sim.advance()?;
+        if sim.step % OBSERVE_EVERY == 0 {
+            observe(sim);
+        }
         let f = sim.model.last_interaction().force;
         let fmag = f[0].hypot(f[1]);
         ft.push(sim.state.t);
@@ -161,6 +185,9 @@ pub fn run_impact(
         }
     }
     if stop.at_separation && t_sep.is_nan() {
+        // A state that went non-finite with the periodic checks off is a blow-up, not a
+        // body that stayed on the wall.
+        sim.check_finite()?;
         return Err(SimError::NoSeparation { t_max: stop.t_max, touched });
     }
     let k1 = kin(sim);
@@ -174,7 +201,7 @@ pub fn run_impact(
     // check interval (a large Δt) must not return a number from a state that blew up.
     sim.check_finite()?;
     let energy_end = if sim.checks.energy_every > 0 { sim.check_energy()? } else { sim.energy()? };
-    let rel_end = ((energy_end - e0) / e0.abs().max(f64::MIN_POSITIVE)).abs();
+    let rel_end = sim.relative_energy_error(energy_end, e0);
     sim.max_energy_error = sim.max_energy_error.max(rel_end);
     let collision = Collision {
         v_before: k0.v_com,
@@ -215,4 +242,97 @@ pub fn run_impact(
         trace,
         snapshots,
     })
+}
+
+/// Velocity and acceleration along +ŷ of the centre of mass of the points in `range` under
+/// the constant body forces, c and c²/R; a body with a fixed point is anchored (0, 0).
+fn drift(sim: &Sim, range: &std::ops::Range<usize>) -> (f64, f64) {
+    let m = sim.model.mass();
+    if range.clone().any(|i| sim.model.is_fixed(i)) {
+        return (0.0, 0.0);
+    }
+    let mass: f64 = m[range.clone()].iter().sum();
+    let momentum: f64 = range.clone().map(|i| m[i] * sim.state.v[2 * i + 1]).sum();
+    let force: f64 = sim
+        .model
+        .body_forces
+        .iter()
+        .map(|b| b.force[1] * b.points.iter().filter(|&&p| range.contains(&(p as usize))).count() as f64)
+        .sum();
+    (momentum / mass, force / mass)
+}
+
+/// Checks, before the first step, that the impact can happen and be measured:
+///
+/// - [`SimError::StartsInContact`] if a point of the impactor is already inside the range
+///   of a potential wall (a0 (y − y_wall) < [`crate::forces::walls::WALL_CUTOFF`]): the
+///   velocity before the impact would include the wall's push.
+/// - [`SimError::NeverReaches`] if no interaction can close its gap: for every potential
+///   wall acting on it and every contact it is part of, the impactor neither approaches the
+///   other side (relative centre-of-mass velocity along ŷ) nor is pushed toward it by the
+///   constant body forces; or if every point of it is fixed, or nothing acts on it.
+///
+/// The impactor's internal motion (temperature, rotation) does not count: it cannot carry
+/// the centre of mass to the wall.
+pub fn check_approach(sim: &Sim, body: &super::Body) -> Result<(), SimError> {
+    use crate::forces::walls::WALL_CUTOFF;
+    let range = body.range.clone();
+    let name = body.name.clone();
+    for (k, w) in sim.model.walls.iter().enumerate() {
+        if let Some(&p) = w.points.iter().find(|&&p| {
+            let p = p as usize;
+            range.contains(&p) && w.a0 * (sim.state.y(p) - w.y_wall) < WALL_CUTOFF
+        }) {
+            let h = sim.state.y(p as usize) - w.y_wall;
+            return Err(SimError::StartsInContact {
+                body: name,
+                what: format!("potential wall {k}"),
+                detail: format!(
+                    "point {p} is {h:.4e} R above y_wall, within its range {WALL_CUTOFF}/a0 = {:.4e} R",
+                    WALL_CUTOFF / w.a0
+                ),
+            });
+        }
+    }
+    if range.clone().all(|i| sim.model.is_fixed(i)) {
+        return Err(SimError::NeverReaches { body: name, why: "every point of it is fixed".into() });
+    }
+    let (v, a) = drift(sim, &range);
+    let closes = |dv: f64, da: f64| dv < 0.0 || da < 0.0;
+    let mut partners = 0;
+    for w in &sim.model.walls {
+        if w.points.iter().any(|&p| range.contains(&(p as usize))) {
+            partners += 1;
+            if closes(v, a) {
+                return Ok(());
+            }
+        }
+    }
+    let body_of = |p: u32| sim.bodies.iter().find(|b| b.range.contains(&(p as usize))).map(|b| b.range.clone());
+    for c in &sim.model.contacts {
+        let (disk, wall) = (c.disk_points(), c.wall_chain());
+        let (Some(d), Some(w)) = (disk.first().and_then(|&p| body_of(p)), wall.first().and_then(|&p| body_of(p)))
+        else {
+            continue;
+        };
+        // The gap is disk above wall: it closes when the disk moves down relative to the wall.
+        let (vd, ad) = drift(sim, &d);
+        let (vw, aw) = drift(sim, &w);
+        if d == range || w == range {
+            partners += 1;
+            if closes(vd - vw, ad - aw) {
+                return Ok(());
+            }
+        }
+    }
+    let why = if partners == 0 {
+        "no potential wall or surface contact acts on it".to_string()
+    } else {
+        format!(
+            "its centre of mass moves at v_y = {v:.3e} c, away from the wall or not at all, and the constant forces \
+             on it do not push it toward the wall (a_y = {a:.3e} c²/R); give it a velocity toward the wall or a \
+             gravity interaction"
+        )
+    };
+    Err(SimError::NeverReaches { body: name, why })
 }

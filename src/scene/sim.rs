@@ -87,12 +87,22 @@ pub struct Sim {
     pub energy0: Option<f64>,
     /// Largest relative energy error seen at the checks.
     pub max_energy_error: f64,
+    /// Smallest energy scale of the relative energy error, m c²: [`ENERGY_FLOOR`] × the total
+    /// mass (see [`Sim::relative_energy_error`]).
+    pub energy_floor: f64,
 }
+
+/// Floor of the energy scale of the relative energy error, per unit of mass, c²: the kinetic
+/// energy per unit mass of a speed of 1.4·10⁻⁶ c. A scene whose total energy E0 is near 0
+/// (a body at rest, E0 ≈ 10⁻¹⁹ m c² of rounding) would otherwise read its rounding as an
+/// error of order 1; every impact the project runs has E0 orders of magnitude above it.
+pub const ENERGY_FLOOR: f64 = 1e-12;
 
 impl Sim {
     /// Assembles a simulation. `dt` must be positive and finite (checked by the scene builder).
     pub fn new(model: Model, state: State, method: Method, dt: f64, bodies: Vec<Body>, checks: Checks) -> Self {
         let n = state.len();
+        let energy_floor = ENERGY_FLOOR * model.mass().iter().sum::<f64>();
         Self {
             model,
             state,
@@ -103,7 +113,13 @@ impl Sim {
             step: 0,
             energy0: None,
             max_energy_error: 0.0,
+            energy_floor,
         }
+    }
+
+    /// |e − e0| / max(|e0|, [`Sim::energy_floor`]): the energy error of the checks.
+    pub fn relative_energy_error(&self, e: f64, e0: f64) -> f64 {
+        ((e - e0) / e0.abs().max(self.energy_floor).max(f64::MIN_POSITIVE)).abs()
     }
 
     /// Body by name.
@@ -176,7 +192,7 @@ impl Sim {
     pub fn check_energy(&mut self) -> Result<f64, BlowUp> {
         let e0 = self.ensure_energy0()?;
         let e = self.energy()?;
-        let rel = ((e - e0) / e0.abs().max(f64::MIN_POSITIVE)).abs();
+        let rel = self.relative_energy_error(e, e0);
         if !rel.is_finite() {
             return Err(self.blow(Fault::NonFinite { what: "energy", point: 0 }));
         }

@@ -300,10 +300,101 @@ fn finite(name: &str, v: f64) -> Result<(), ParamError> {
     check(name, v.is_finite(), || format!("must be finite, got {v}"))
 }
 
+/// Most points a scene may have (all bodies together). At ≈ 0.6 kB per point (measured:
+/// a 10⁵-point triangular disk with RK4 peaks at 57 MB), 2·10⁶ points need ≈ 1.2 GB; the
+/// dissertation's largest body has 23 233 (Fig. 2.5). A scene above it is rejected before
+/// anything is allocated.
+pub const MAX_POINTS: f64 = 2.0e6;
+
+/// Measured memory per point, bytes (see [`MAX_POINTS`]); for the estimate in its message.
+pub const BYTES_PER_POINT: f64 = 600.0;
+
+/// Most steps `stop.t_max / dt` an impact run may take. The project's own longest impact
+/// run takes 1.5·10⁶ (fig2_05's step check at R/d0 = 40); 10⁸ steps of a 1459-point disk
+/// take about an hour on one core.
+pub const MAX_STEPS: f64 = 1.0e8;
+
+/// Most interactions a scene may list (the dissertation's scenes have one or two).
+pub const MAX_INTERACTIONS: usize = 64;
+
+/// Upper estimate of the number of points of a triangular disk of radius `r` lattice
+/// constants: (2π/√3) (r + 1)², the sites of the lattice inside radius r + 1.
+pub fn triangular_disk_points(r: f64) -> f64 {
+    3.6276 * (r + 1.0) * (r + 1.0)
+}
+
+/// Upper estimate of the number of points `spec` builds, after checking the parameters
+/// that bound it; errors name `bodies[k].lattice.<field>` (`at` is `bodies[k].lattice`).
+fn lattice_points(spec: &LatticeSpec, at: &str) -> Result<f64, ParamError> {
+    let f = |name: &str| format!("{at}.{name}");
+    let count = |n: usize, min: usize| check(&f("n"), n >= min, || format!("must be at least {min} points, got {n}"));
+    let length = |name: &str, v: f64| positive(&f(name), v);
+    let rough = |v: f64| {
+        check(&f("roughness"), v.is_finite() && v >= 0.0, || format!("must be non-negative and finite, got {v}"))
+    };
+    Ok(match *spec {
+        LatticeSpec::TriangularDisk { radius_over_d0: r, theta } => {
+            check(&f("radius_over_d0"), r.is_finite() && r >= 1.0, || {
+                format!("must be finite and at least 1 (a smaller disk has no bond), got {r}")
+            })?;
+            finite(&f("theta"), theta)?;
+            triangular_disk_points(r)
+        }
+        LatticeSpec::SquareRect { nx, ny, spacing } => {
+            check(&f("nx"), nx >= 2, || format!("must be at least 2 columns, got {nx}"))?;
+            check(&f("ny"), ny >= 2, || format!("must be at least 2 rows, got {ny}"))?;
+            length("spacing", spacing)?;
+            nx as f64 * ny as f64
+        }
+        LatticeSpec::RandomDisk { n, radius, roughness, .. } => {
+            count(n, 3)?;
+            length("radius", radius)?;
+            rough(roughness)?;
+            n as f64
+        }
+        LatticeSpec::MixedDisk { n, exterior_width, theta, roughness, .. } => {
+            count(n, 3)?;
+            if let Some(w) = exterior_width {
+                length("exterior_width", w)?;
+            }
+            finite(&f("theta"), theta)?;
+            rough(roughness)?;
+            n as f64
+        }
+        LatticeSpec::RandomBand { n, length: l, width } => {
+            count(n, 4)?;
+            length("length", l)?;
+            length("width", width)?;
+            n as f64
+        }
+        LatticeSpec::RandomRect { n, width, height, roughness } => {
+            count(n, 4)?;
+            length("width", width)?;
+            length("height", height)?;
+            rough(roughness)?;
+            n as f64
+        }
+    })
+}
+
 impl SceneSpec {
-    /// Parses a scene from JSON; errors name the field.
+    /// Parses a scene from JSON; errors name the field by its path (`bodies[0].velocity[1]`).
     pub fn from_json(text: &str) -> Result<Self, ParamError> {
-        serde_json::from_str(text).map_err(|e| ParamError::new("scene", format!("{e}")))
+        crate::error::from_json(text, "scene")
+    }
+
+    /// [`SceneSpec::validate`], and the limit on the number of steps of a run that goes to
+    /// `stop.t_max` ([`MAX_STEPS`]): what an impact run (the `scene` command, a job) checks.
+    pub fn validate_run(&self) -> Result<(), ParamError> {
+        self.validate()?;
+        let steps = self.stop.t_max / self.dt;
+        check("dt", steps <= MAX_STEPS, || {
+            format!(
+                "stop.t_max / dt = {} / {} = {steps:.3e} steps exceeds the limit of {MAX_STEPS:.0e} steps; \
+                 raise dt or lower stop.t_max",
+                self.stop.t_max, self.dt
+            )
+        })
     }
 
     /// The body spec by name.
@@ -312,16 +403,46 @@ impl SceneSpec {
     }
 
     /// Validates everything that can be checked without building.
+    ///
+    /// Limits: at most [`MAX_POINTS`] points and [`MAX_INTERACTIONS`] interactions (checked
+    /// before anything is allocated); [`SceneSpec::validate_run`] adds the step limit.
     pub fn validate(&self) -> Result<(), ParamError> {
+        check("bodies", !self.bodies.is_empty(), || "a scene needs at least one body".into())?;
+        let mut points = 0.0;
+        for (k, b) in self.bodies.iter().enumerate() {
+            let at = format!("bodies[{k}].lattice");
+            let n = lattice_points(&b.lattice, &at)?;
+            points += n;
+            check(&at, points <= MAX_POINTS, || {
+                format!(
+                    "the scene would have ≈ {points:.3e} points (this body ≈ {n:.3e}), more than the limit of \
+                     {MAX_POINTS:.0e}; it would need ≈ {:.3e} GB at {BYTES_PER_POINT} bytes per point",
+                    points * BYTES_PER_POINT / 1e9
+                )
+            })?;
+        }
+        check("interactions", self.interactions.len() <= MAX_INTERACTIONS, || {
+            format!("{} interactions, more than the limit of {MAX_INTERACTIONS}", self.interactions.len())
+        })?;
         positive("dt", self.dt)?;
         if let crate::integrate::Method::Respa { inner } = self.integrator {
-            check("integrator.respa.inner", inner >= 1, || format!("must be at least 1 fast substep, got {inner}"))?;
+            check("integrator.respa.inner", (1..=1000).contains(&inner), || {
+                format!("must be 1 to 1000 fast substeps, got {inner}")
+            })?;
         }
         positive("stop.t_max", self.stop.t_max)?;
         check("stop.after", self.stop.after.is_finite() && self.stop.after >= 0.0, || {
             format!("must be non-negative and finite, got {}", self.stop.after)
         })?;
-        check("bodies", !self.bodies.is_empty(), || "a scene needs at least one body".into())?;
+        check("stop.after", self.stop.after < self.stop.t_max, || {
+            format!(
+                "{} is not below stop.t_max = {} (the run ends at t_max whatever `after` says)",
+                self.stop.after, self.stop.t_max
+            )
+        })?;
+        check("checks.energy_bound", self.checks.energy_bound > 0.0, || {
+            format!("must be positive (∞ = no bound), got {}", self.checks.energy_bound)
+        })?;
         for (k, b) in self.bodies.iter().enumerate() {
             let p = |f: &str| format!("bodies[{k}].{f}");
             check(&p("name"), !b.name.is_empty(), || "must not be empty".into())?;
