@@ -1,32 +1,92 @@
-//! The project's own scenes stay inside the limits a scene is validated against: every run
-//! that a reproduction plans, at both fidelities, passes [`SceneSpec::validate`].
+//! The project's own scenes stay inside what the input checks accept, so that those checks
+//! change no committed run (the argument of the `30201cae8632f06a` entry of
+//! `harness::EQUIVALENT_SIM_HASHES`): every run that a reproduction plans, at both fidelities,
+//!
+//! - passes [`SceneSpec::validate`] (impact runs: [`SceneSpec::validate_run`], with the step
+//!   limit);
+//! - for an impact: moves toward the wall (v_y < 0), so `NeverReaches` cannot fire; starts
+//!   with a potential wall's energy (every point at the lowest height: radius + 6 δ of
+//!   roughness below the centre) below START_ENERGY_RATIO of ½ M v², or else passing the
+//!   exact check on the built scene, so `StartsInContact` cannot fire; and has an
+//!   initial energy ≥ ½ M v² at least 10× the energy floor of the relative energy error;
+//! - for model B: ν where the root scan is the one of before (−0.97 < ν ≤ 1/2).
 
+use restitution::forces::walls::WALL_CUTOFF;
 use restitution::harness::{Fidelity, Job, Plan, RunConfig};
 use restitution::reproductions;
+use restitution::scene::run::{check_approach, START_ENERGY_RATIO};
+use restitution::scene::sim::ENERGY_FLOOR;
+use restitution::scene::{InteractionSpec, LatticeSpec, SceneSpec};
 
-#[test]
-fn every_planned_scene_validates() {
-    let mut worst_steps = (0.0f64, String::new());
-    let mut count = 0;
-    for case in reproductions::all() {
-        for fidelity in [Fidelity::Quick, Fidelity::Full] {
-            let plan = Plan::of(case, &RunConfig::new(fidelity));
-            for spec in &plan.specs {
-                let (scene, impact) = match &spec.job {
-                    Job::Impact { scene, .. } => (scene, true),
-                    Job::DiskOnWall(d) => (&d.scene, false),
-                    _ => continue,
-                };
-                count += 1;
-                let steps = scene.stop.t_max / scene.dt;
-                if impact && steps > worst_steps.0 {
-                    worst_steps = (steps, format!("{} {}", case.id(), spec.label));
-                }
-                if let Err(e) = scene.validate() {
-                    panic!("{} ({fidelity}) {}: {e}", case.id(), spec.label);
+fn extent(l: &LatticeSpec) -> f64 {
+    match *l {
+        LatticeSpec::TriangularDisk { .. } => 1.0,
+        LatticeSpec::RandomDisk { radius, roughness, .. } => radius + 6.0 * roughness,
+        LatticeSpec::MixedDisk { roughness, .. } => 1.0 + 6.0 * roughness,
+        _ => f64::NAN,
+    }
+}
+
+fn check_impact(scene: &SceneSpec, impactor: &str) -> Result<(), String> {
+    scene.validate_run().map_err(|e| e.to_string())?;
+    let b = scene.body(impactor).ok_or("no impactor")?;
+    if b.velocity[1] >= 0.0 {
+        return Err(format!("v_y = {} does not approach the wall", b.velocity[1]));
+    }
+    let mass = |l: &LatticeSpec, m: f64| l.estimated_points().map(|n| n * m).map_err(|e| e.to_string());
+    let m_imp = mass(&b.lattice, b.point_mass)?;
+    let m_all: f64 = scene.bodies.iter().map(|c| mass(&c.lattice, c.point_mass)).sum::<Result<f64, _>>()?;
+    let v2 = b.velocity[0].powi(2) + b.velocity[1].powi(2);
+    // The estimate bounds the impactor's points from above; its mass is at least a third of
+    // it for these lattices (triangular: 1459 of 1602 estimated at R/d0 = 20).
+    if 0.5 * (m_imp / 3.0) * v2 < 10.0 * ENERGY_FLOOR * m_all {
+        return Err(format!("initial kinetic energy ½ M v² near the floor (v² = {v2})"));
+    }
+    for it in &scene.interactions {
+        if let InteractionSpec::PotentialWall { body, a0, v0, y_wall, .. } = it {
+            if body == impactor {
+                // Bound of the wall's energy at t = 0: every point at the lowest height.
+                let h = b.position[1] - extent(&b.lattice) - y_wall;
+                let u = if a0 * h < WALL_CUTOFF { m_imp / b.point_mass * v0 * (-a0 * h).exp() } else { 0.0 };
+                if !(u <= START_ENERGY_RATIO * 0.5 * (m_imp / 3.0) * v2) {
+                    // The bound is loose (fig6_03 starts at a0 h = 24): the exact check.
+                    let sim = scene.build().map_err(|e| e.to_string())?;
+                    let body = sim.body(impactor).ok_or("no impactor")?;
+                    check_approach(&sim, body).map_err(|e| e.to_string())?;
                 }
             }
         }
     }
-    eprintln!("{count} scenes; most steps t_max/dt = {:.3e} ({})", worst_steps.0, worst_steps.1);
+    Ok(())
+}
+
+#[test]
+fn every_planned_scene_passes_the_input_checks() {
+    let (mut impacts, mut statics, mut modal) = (0, 0, 0);
+    for case in reproductions::all() {
+        for fidelity in [Fidelity::Quick, Fidelity::Full] {
+            for spec in Plan::of(case, &RunConfig::new(fidelity)).specs {
+                let at = || format!("{} ({fidelity}) {}", case.id(), spec.label);
+                match &spec.job {
+                    Job::Impact { scene, impactor, .. } => {
+                        impacts += 1;
+                        if let Err(e) = check_impact(scene, impactor) {
+                            panic!("{}: {e}", at());
+                        }
+                    }
+                    Job::DiskOnWall(d) => {
+                        statics += 1;
+                        d.scene.validate().unwrap_or_else(|e| panic!("{}: {e}", at()));
+                    }
+                    Job::ModalImpact { model, .. } | Job::ModalCompression { model, .. } => {
+                        modal += 1;
+                        assert!(model.nu > -0.97 && model.nu <= 0.5, "{}: nu = {}", at(), model.nu);
+                    }
+                    Job::BandStretch(_) => {}
+                }
+            }
+        }
+    }
+    eprintln!("{impacts} impact, {statics} static and {modal} model-B runs checked");
+    assert!(impacts > 1000 && statics > 0 && modal > 0);
 }

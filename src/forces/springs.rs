@@ -26,6 +26,7 @@ pub enum DashpotMode {
 /// A spring law: V(x) = ka x²/2 + kb x⁴/4 with x the stretch (Eq 1.14), plus an
 /// optional dashpot η. `kb = 0` is the linear spring of Eq 1.13.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SpringLaw {
     /// Linear constant, m c²/R² (simulation units).
     pub ka: f64,

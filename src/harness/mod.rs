@@ -50,7 +50,8 @@ pub const SIM_HASH: &str = env!("RESTITUTION_SIM_HASH");
 /// cached run keyed with one of them is used as if it had been keyed with [`SIM_HASH`].
 ///
 /// An entry belongs here only when the change cannot alter any job that the older simulator
-/// could be given: a new option whose default keeps the old code path (and whose default is
+/// could be given, or alters only jobs outside the committed cache (new input checks that
+/// every committed job is shown to pass): a new option whose default keeps the old code path (and whose default is
 /// left out of the job's JSON, so the old jobs serialise unchanged), or a refactor of that
 /// path that performs the same floating-point operations in the same order. Anything else
 /// must change the hash and rerun. `restitution verify-cache` reruns a sample of the cached
@@ -93,6 +94,18 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
         "the review commit 7af308db (2026-12-14): forces::Model::accumulate and the r-RESPA fast forces share one \
      helper for the walls and contacts, with the same additions in the same order. Checked by \
      `restitution verify-cache`.",
+    ),
+    (
+        "30201cae8632f06a",
+        "before the bad-input checks (2026-12-21): SceneSpec::validate adds limits (points, \
+     interactions; validate_run: steps), lattice fields, stop.after < t_max, energy_bound > 0; \
+     run_impact first rejects an impactor that can never reach the wall or starts with a \
+     potential wall holding over 1e-4 of its kinetic energy; the relative energy error has a floor of 1e-12 c² per unit mass; \
+     a NaN state at t_max is a blow-up rather than no separation; SpringLaw, DiskOptions and \
+     Method reject unknown fields; model B's root scan starts lower only outside \
+     -0.97 < ν < 0.94 and refines its step only above ν = 1/2. Every committed scene passes \
+     the new checks (test own_scenes), their energies are far above the floor, and \
+     `restitution verify-cache` reproduced a sample of every case's runs bit for bit.",
     ),
 ];
 

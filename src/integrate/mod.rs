@@ -49,7 +49,7 @@ pub trait Dynamics {
 
 /// The integration scheme.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Method {
     /// Classical 4th-order Runge–Kutta.
     Rk4,

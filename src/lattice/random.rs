@@ -59,8 +59,10 @@ pub enum Sampling {
     Uniform,
 }
 
-/// Options of [`random_disk_with`] beyond the dissertation's parameters.
+/// Options of [`random_disk_with`] beyond the dissertation's parameters. In JSON a missing
+/// field takes its default (`"sliver_factor": null` is the full hull).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct DiskOptions {
     /// Put `round(2 sqrt(π n))` of the `n` points on the circle (default `true`).
     pub ring: bool,

@@ -262,11 +262,17 @@ fn drift(sim: &Sim, range: &std::ops::Range<usize>) -> (f64, f64) {
     (momentum / mass, force / mass)
 }
 
+/// Largest energy a potential wall may hold on the impactor at t = 0, as a fraction of the
+/// impactor's kinetic energy: the velocity before the impact, measured at t = 0, is then
+/// off by less than ≈ 5·10⁻⁵ relative. (fig6_03 starts its disk at a0 y = 24, by design:
+/// at 0.003 c its lowest point alone holds ≈ 1.2·10⁻⁶ of the kinetic energy.)
+pub const START_ENERGY_RATIO: f64 = 1e-4;
+
 /// Checks, before the first step, that the impact can happen and be measured:
 ///
-/// - [`SimError::StartsInContact`] if a point of the impactor is already inside the range
-///   of a potential wall (a0 (y − y_wall) < [`crate::forces::walls::WALL_CUTOFF`]): the
-///   velocity before the impact would include the wall's push.
+/// - [`SimError::StartsInContact`] if the impactor already holds, in a potential wall's
+///   range, more than [`START_ENERGY_RATIO`] of its kinetic energy: the velocity before the
+///   impact would include the wall's push (a wall with a0 = 10⁻³⁰⁰ reaches everywhere).
 /// - [`SimError::NeverReaches`] if no interaction can close its gap: for every potential
 ///   wall acting on it and every contact it is part of, the impactor neither approaches the
 ///   other side (relative centre-of-mass velocity along ŷ) nor is pushed toward it by the
@@ -278,17 +284,27 @@ pub fn check_approach(sim: &Sim, body: &super::Body) -> Result<(), SimError> {
     use crate::forces::walls::WALL_CUTOFF;
     let range = body.range.clone();
     let name = body.name.clone();
+    let m = sim.model.mass();
+    let kinetic: f64 =
+        range.clone().map(|i| 0.5 * m[i] * (sim.state.v[2 * i].powi(2) + sim.state.v[2 * i + 1].powi(2))).sum();
     for (k, w) in sim.model.walls.iter().enumerate() {
-        if let Some(&p) = w.points.iter().find(|&&p| {
+        let (mut u, mut lowest) = (0.0, f64::INFINITY);
+        for &p in &w.points {
             let p = p as usize;
-            range.contains(&p) && w.a0 * (sim.state.y(p) - w.y_wall) < WALL_CUTOFF
-        }) {
-            let h = sim.state.y(p as usize) - w.y_wall;
+            let h = sim.state.y(p) - w.y_wall;
+            if range.contains(&p) && w.a0 * h < WALL_CUTOFF {
+                u += w.v0 * (-w.a0 * h).exp();
+                lowest = lowest.min(h);
+            }
+        }
+        if u > START_ENERGY_RATIO * kinetic {
             return Err(SimError::StartsInContact {
                 body: name,
                 what: format!("potential wall {k}"),
                 detail: format!(
-                    "point {p} is {h:.4e} R above y_wall, within its range {WALL_CUTOFF}/a0 = {:.4e} R",
+                    "its lowest point is {lowest:.4e} R above y_wall and the wall's energy there, {u:.3e} m c², is \
+                     more than {START_ENERGY_RATIO:.0e} of its kinetic energy {kinetic:.3e} m c²; the wall's range \
+                     is {WALL_CUTOFF}/a0 = {:.4e} R",
                     WALL_CUTOFF / w.a0
                 ),
             });

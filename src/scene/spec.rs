@@ -346,10 +346,13 @@ fn lattice_points(spec: &LatticeSpec, at: &str) -> Result<f64, ParamError> {
             length("spacing", spacing)?;
             nx as f64 * ny as f64
         }
-        LatticeSpec::RandomDisk { n, radius, roughness, .. } => {
+        LatticeSpec::RandomDisk { n, radius, roughness, options, .. } => {
             count(n, 3)?;
             length("radius", radius)?;
             rough(roughness)?;
+            if let Some(k) = options.sliver_factor {
+                positive(&f("options.sliver_factor"), k)?;
+            }
             n as f64
         }
         LatticeSpec::MixedDisk { n, exterior_width, theta, roughness, .. } => {
@@ -375,6 +378,14 @@ fn lattice_points(spec: &LatticeSpec, at: &str) -> Result<f64, ParamError> {
             n as f64
         }
     })
+}
+
+impl LatticeSpec {
+    /// Upper estimate of the number of points this lattice has (the estimate the point limit
+    /// [`MAX_POINTS`] is checked with), or the error naming the field that bounds it.
+    pub fn estimated_points(&self) -> Result<f64, ParamError> {
+        lattice_points(self, "lattice")
+    }
 }
 
 impl SceneSpec {
