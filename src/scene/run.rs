@@ -3,7 +3,7 @@
 
 use super::sim::Sim;
 use super::spec::StopRule;
-use crate::error::{ParamError, SimError};
+use crate::error::{BlowUp, Fault, ParamError, SimError};
 use crate::measure::{self, BodyKinematics, Collision, ContactTiming};
 use serde::{Deserialize, Serialize};
 
@@ -201,6 +201,16 @@ pub fn run_impact_observed(
     // check interval (a large Δt) must not return a number from a state that blew up.
     sim.check_finite()?;
     let energy_end = if sim.checks.energy_every > 0 { sim.check_energy()? } else { sim.energy()? };
+    if !energy_end.is_finite() {
+        // With the energy checks off (dashpot scenes), a state whose energy overflowed is still a blow-up.
+        return Err(BlowUp {
+            fault: Fault::NonFinite { what: "energy", point: 0 },
+            step: sim.step,
+            t: sim.state.t,
+            dt: sim.dt,
+        }
+        .into());
+    }
     let rel_end = sim.relative_energy_error(energy_end, e0);
     sim.max_energy_error = sim.max_energy_error.max(rel_end);
     let collision = Collision {
@@ -245,12 +255,9 @@ pub fn run_impact_observed(
 }
 
 /// Velocity and acceleration along +ŷ of the centre of mass of the points in `range` under
-/// the constant body forces, c and c²/R; a body with a fixed point is anchored (0, 0).
+/// the constant body forces, c and c²/R.
 fn drift(sim: &Sim, range: &std::ops::Range<usize>) -> (f64, f64) {
     let m = sim.model.mass();
-    if range.clone().any(|i| sim.model.is_fixed(i)) {
-        return (0.0, 0.0);
-    }
     let mass: f64 = m[range.clone()].iter().sum();
     let momentum: f64 = range.clone().map(|i| m[i] * sim.state.v[2 * i + 1]).sum();
     let force: f64 = sim
@@ -273,10 +280,11 @@ pub const START_ENERGY_RATIO: f64 = 1e-4;
 /// - [`SimError::StartsInContact`] if the impactor already holds, in a potential wall's
 ///   range, more than [`START_ENERGY_RATIO`] of its kinetic energy: the velocity before the
 ///   impact would include the wall's push (a wall with a0 = 10⁻³⁰⁰ reaches everywhere).
-/// - [`SimError::NeverReaches`] if no interaction can close its gap: for every potential
-///   wall acting on it and every contact it is part of, the impactor neither approaches the
-///   other side (relative centre-of-mass velocity along ŷ) nor is pushed toward it by the
-///   constant body forces; or if every point of it is fixed, or nothing acts on it.
+/// - [`SimError::NeverReaches`] if the impactor has a fixed point (it is anchored, like a
+///   wall), if nothing it can hit acts on it (a potential wall, or a surface contact whose
+///   disk it is), or if its centre of mass neither moves toward the wall (v_y < 0) nor is
+///   pushed toward it by the constant body forces. Walls are at rest in every scene, and
+///   e and β are measured in the wall's frame.
 ///
 /// The impactor's internal motion (temperature, rotation) does not count: it cannot carry
 /// the centre of mass to the wall.
@@ -310,39 +318,26 @@ pub fn check_approach(sim: &Sim, body: &super::Body) -> Result<(), SimError> {
             });
         }
     }
-    if range.clone().all(|i| sim.model.is_fixed(i)) {
-        return Err(SimError::NeverReaches { body: name, why: "every point of it is fixed".into() });
+    let fixed = range.clone().filter(|&i| sim.model.is_fixed(i)).count();
+    if fixed > 0 {
+        return Err(SimError::NeverReaches {
+            body: name,
+            why: format!(
+                "{fixed} of its points are fixed (it is anchored, like a wall); the impactor is the free body \
+                 that moves toward the wall"
+            ),
+        });
     }
+    // What the impactor can hit: a potential wall acting on it, or a contact whose disk it is
+    // (the other side of a contact is the wall, at rest: e and β are measured in its frame).
+    let hits = sim.model.walls.iter().any(|w| w.points.iter().any(|&p| range.contains(&(p as usize))))
+        || sim.model.contacts.iter().any(|c| c.disk_points().first().is_some_and(|&p| range.contains(&(p as usize))));
     let (v, a) = drift(sim, &range);
-    let closes = |dv: f64, da: f64| dv < 0.0 || da < 0.0;
-    let mut partners = 0;
-    for w in &sim.model.walls {
-        if w.points.iter().any(|&p| range.contains(&(p as usize))) {
-            partners += 1;
-            if closes(v, a) {
-                return Ok(());
-            }
-        }
+    if hits && (v < 0.0 || a < 0.0) {
+        return Ok(());
     }
-    let body_of = |p: u32| sim.bodies.iter().find(|b| b.range.contains(&(p as usize))).map(|b| b.range.clone());
-    for c in &sim.model.contacts {
-        let (disk, wall) = (c.disk_points(), c.wall_chain());
-        let (Some(d), Some(w)) = (disk.first().and_then(|&p| body_of(p)), wall.first().and_then(|&p| body_of(p)))
-        else {
-            continue;
-        };
-        // The gap is disk above wall: it closes when the disk moves down relative to the wall.
-        let (vd, ad) = drift(sim, &d);
-        let (vw, aw) = drift(sim, &w);
-        if d == range || w == range {
-            partners += 1;
-            if closes(vd - vw, ad - aw) {
-                return Ok(());
-            }
-        }
-    }
-    let why = if partners == 0 {
-        "no potential wall or surface contact acts on it".to_string()
+    let why = if !hits {
+        "no potential wall acts on it and it is not the disk of a surface contact".to_string()
     } else {
         format!(
             "its centre of mass moves at v_y = {v:.3e} c, away from the wall or not at all, and the constant forces \
