@@ -578,6 +578,8 @@ impl CaseResult {
             "series": self.series,
             "failures": self.failures,
             "failure_bound": self.failure_bound,
+            "total_runs": self.total_runs,
+            "cached_runs": self.cached_runs,
             "wall_s": self.wall_s,
         })
     }
