@@ -67,6 +67,10 @@ enum Command {
     },
     /// Run one custom impact scene (a JSON file, or `-` for standard input; see README) and
     /// print e, β, μ, the contact time, the energy error and the wall time as JSON.
+    ///
+    /// Limits, checked before the run: at most 2·10⁶ points, 64 interactions and 10⁸ steps
+    /// (stop.t_max / dt); the impactor must be able to reach the wall and start out of its
+    /// range. A progress bar (fraction of stop.t_max) is drawn on a terminal.
     Scene {
         /// Scene JSON file.
         file: PathBuf,
@@ -91,7 +95,7 @@ enum Command {
     /// The free-disk eigenmodes of model B (roots of Eq 2.5, corrected): κ = kR and ω R/c
     /// for n = 0..nmax, l = 0..lmax.
     Modes {
-        /// Poisson's ratio ν, in (−1, 1).
+        /// Poisson's ratio ν, |ν| ≤ 0.9999 (where the root scan is verified).
         #[arg(long, allow_hyphen_values = true)]
         nu: f64,
         /// Largest angular order n, at most 200.
@@ -198,7 +202,8 @@ struct TheoryArgs {
     /// List every curve: its argument and its parameters with defaults and units.
     #[arg(long)]
     list: bool,
-    /// The argument grid `from:to:n`: n evenly spaced points from `from` to `to` (n = 1: `from`).
+    /// The argument grid `from:to:n`: n evenly spaced points from `from` to `to` (n = 1: `from`),
+    /// 1 ≤ n ≤ 10⁶.
     #[arg(long, allow_hyphen_values = true)]
     grid: Option<String>,
     /// JSON output: {"x": [...], "y": [...], "regime": [...]} (regime only for piecewise theories);
