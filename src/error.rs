@@ -76,6 +76,16 @@ impl ParamError {
     }
 }
 
+/// A number for a message: plain between 10⁻⁴ and 10⁹ in size (`61.3`), else in exponent
+/// form (`1e300`, not three hundred digits).
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Parses JSON text into `T`. A wrong type, a missing or unknown field or a number out of
 /// range is reported with the path of the field that failed (`bodies[0].velocity[1]`,
 /// through [`serde_path_to_error`]); a syntax error of the whole text is named `what`.

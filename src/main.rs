@@ -309,7 +309,7 @@ fn positive(name: &str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(ParamError::new(name, format!("must be positive and finite, got {v}")))
+        Err(ParamError::new(name, format!("must be positive and finite, got {}", restitution::error::num(v))))
     }
 }
 
@@ -445,7 +445,7 @@ fn parse_grid(text: &str) -> Result<Vec<f64>, ParamError> {
     let (from, to) = (num("from", from)?, num("to", to)?);
     let n: u64 = n.trim().parse().map_err(|_| bad(format!("n `{n}` is not a whole number")))?;
     if n < 1 || n > MAX_GRID as u64 {
-        return Err(bad(format!("n = {n} must be 1 to {MAX_GRID}")));
+        return Err(bad(format!("n = {n} must be at least 1 and at most {MAX_GRID}")));
     }
     let n = n as usize;
     if from > to || (from == to && n > 1) {

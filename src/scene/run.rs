@@ -340,9 +340,11 @@ pub fn check_approach(sim: &Sim, body: &super::Body) -> Result<(), SimError> {
         "no potential wall acts on it and it is not the disk of a surface contact".to_string()
     } else {
         format!(
-            "its centre of mass moves at v_y = {v:.3e} c, away from the wall or not at all, and the constant forces \
-             on it do not push it toward the wall (a_y = {a:.3e} c²/R); give it a velocity toward the wall or a \
-             gravity interaction"
+            "its centre of mass moves at v_y = {} c, away from the wall or not at all, and the constant forces \
+             on it do not push it toward the wall (a_y = {} c²/R); give it a velocity toward the wall or a \
+             gravity interaction",
+            crate::error::num(v),
+            crate::error::num(a)
         )
     };
     Err(SimError::NeverReaches { body: name, why })

@@ -12,7 +12,7 @@
 
 use super::sim::{Body, Checks, Sim};
 use super::StiffnessUnit;
-use crate::error::{ParamError, SimError};
+use crate::error::{num, ParamError, SimError};
 use crate::forces::{BodyForce, DashpotMode, FoldRule, Model, PotentialWall, SpringLaw, Springs, SurfaceContact};
 use crate::initial;
 use crate::integrate::{Method, State};
@@ -293,11 +293,11 @@ fn check(name: &str, ok: bool, reason: impl FnOnce() -> String) -> Result<(), Pa
 }
 
 fn positive(name: &str, v: f64) -> Result<(), ParamError> {
-    check(name, v.is_finite() && v > 0.0, || format!("must be positive and finite, got {v}"))
+    check(name, v.is_finite() && v > 0.0, || format!("must be positive and finite, got {}", num(v)))
 }
 
 fn finite(name: &str, v: f64) -> Result<(), ParamError> {
-    check(name, v.is_finite(), || format!("must be finite, got {v}"))
+    check(name, v.is_finite(), || format!("must be finite, got {}", num(v)))
 }
 
 /// Most points a scene may have (all bodies together). At ≈ 0.6 kB per point (measured:
@@ -330,12 +330,12 @@ fn lattice_points(spec: &LatticeSpec, at: &str) -> Result<f64, ParamError> {
     let count = |n: usize, min: usize| check(&f("n"), n >= min, || format!("must be at least {min} points, got {n}"));
     let length = |name: &str, v: f64| positive(&f(name), v);
     let rough = |v: f64| {
-        check(&f("roughness"), v.is_finite() && v >= 0.0, || format!("must be non-negative and finite, got {v}"))
+        check(&f("roughness"), v.is_finite() && v >= 0.0, || format!("must be non-negative and finite, got {}", num(v)))
     };
     Ok(match *spec {
         LatticeSpec::TriangularDisk { radius_over_d0: r, theta } => {
             check(&f("radius_over_d0"), r.is_finite() && r >= 1.0, || {
-                format!("must be finite and at least 1 (a smaller disk has no bond), got {r}")
+                format!("must be finite and at least 1 (a smaller disk has no bond), got {}", num(r))
             })?;
             finite(&f("theta"), theta)?;
             triangular_disk_points(r)
@@ -403,7 +403,8 @@ impl SceneSpec {
             format!(
                 "stop.t_max / dt = {} / {} = {steps:.3e} steps exceeds the limit of {MAX_STEPS:.0e} steps; \
                  raise dt or lower stop.t_max",
-                self.stop.t_max, self.dt
+                num(self.stop.t_max),
+                num(self.dt)
             )
         })
     }
@@ -443,16 +444,17 @@ impl SceneSpec {
         }
         positive("stop.t_max", self.stop.t_max)?;
         check("stop.after", self.stop.after.is_finite() && self.stop.after >= 0.0, || {
-            format!("must be non-negative and finite, got {}", self.stop.after)
+            format!("must be non-negative and finite, got {}", num(self.stop.after))
         })?;
         check("stop.after", self.stop.after < self.stop.t_max, || {
             format!(
                 "{} is not below stop.t_max = {} (the run ends at t_max whatever `after` says)",
-                self.stop.after, self.stop.t_max
+                num(self.stop.after),
+                num(self.stop.t_max)
             )
         })?;
         check("checks.energy_bound", self.checks.energy_bound > 0.0, || {
-            format!("must be positive (∞ = no bound), got {}", self.checks.energy_bound)
+            format!("must be positive (∞ = no bound), got {}", num(self.checks.energy_bound))
         })?;
         for (k, b) in self.bodies.iter().enumerate() {
             let p = |f: &str| format!("bodies[{k}].{f}");
@@ -470,17 +472,17 @@ impl SceneSpec {
             }
             finite(&p("omega"), b.omega)?;
             check(&p("temperature"), b.temperature.is_finite() && b.temperature >= 0.0, || {
-                format!("must be non-negative and finite, got {}", b.temperature)
+                format!("must be non-negative and finite, got {}", num(b.temperature))
             })?;
             for (f, law) in std::iter::once(("springs.nearest", b.springs.nearest))
                 .chain(b.springs.next_nearest.map(|l| ("springs.next_nearest", l)))
             {
                 positive(&p(&format!("{f}.ka")), law.ka)?;
                 check(&p(&format!("{f}.kb")), law.kb.is_finite() && law.kb >= 0.0, || {
-                    format!("must be non-negative and finite, got {}", law.kb)
+                    format!("must be non-negative and finite, got {}", num(law.kb))
                 })?;
                 check(&p(&format!("{f}.eta")), law.eta.is_finite() && law.eta >= 0.0, || {
-                    format!("must be non-negative and finite, got {}", law.eta)
+                    format!("must be non-negative and finite, got {}", num(law.eta))
                 })?;
             }
             if !b.fixed.is_empty() {
