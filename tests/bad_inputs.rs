@@ -128,17 +128,15 @@ fn every_bad_input_ends_as_its_manifest_says() {
     let workers = std::thread::available_parallelism().map_or(2, |n| n.get()).min(4);
     std::thread::scope(|s| {
         for _ in 0..workers {
-            s.spawn(|| {
-                loop {
-                    let i = {
-                        let mut n = next.lock().unwrap();
-                        *n += 1;
-                        *n - 1
-                    };
-                    let Some(case) = cases.get(i) else { break };
-                    if let Err(why) = run_case(case, &scratch) {
-                        failures.lock().unwrap().push(format!("{}: {why}", case["id"]));
-                    }
+            s.spawn(|| loop {
+                let i = {
+                    let mut n = next.lock().unwrap();
+                    *n += 1;
+                    *n - 1
+                };
+                let Some(case) = cases.get(i) else { break };
+                if let Err(why) = run_case(case, &scratch) {
+                    failures.lock().unwrap().push(format!("{}: {why}", case["id"]));
                 }
             });
         }
