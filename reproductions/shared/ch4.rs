@@ -31,6 +31,80 @@
 //! 24 s elapsed). Full fidelity: this plan 1400 impacts, fig4_05's polar sweep the same again,
 //! fig4_06's six 1600-point variants 8400 impacts and its 400-point variant 1400 impacts:
 //! ≈ 12 600 impacts, ≈ 1.3 h of CPU at 0.4 s, ≈ 40 min on two free cores.
+//!
+//! # Readings of the text (written 2026-12-21, before the runs that test them)
+//!
+//! The surfaces the disk and the wall present to each other rest on choices the text does
+//! not make in so many words. Each is listed with every sentence that bears on it (line
+//! numbers of the dissertation's text file), the reading those words support — chosen from
+//! the words alone, not from which one lands closer to β0 = 0.56 — and what the runs above
+//! (commit e7f4e564's full cache) do instead. The literal reading is the one the sensitivity
+//! study and the reruns of Figs 4.5–4.7 start from; the present defaults stay as named
+//! variants.
+//!
+//! 1. **The wall's surface and sides.** §1.3 (L315): "we place mass points at the position
+//!    (x_i, y_i), where x_i and y_i are uniform random numbers"; §4.1 (L616): "width and the
+//!    height of the wall are 8R and 2R", "We adopt the fixed boundary condition for both side
+//!    ends of the wall"; §4.4 (L708): "For larger δ, the surface of the rectangle is easy to
+//!    collapse". *Literal:* uniform random points only, the surface being the top of the
+//!    triangulation's hull; no regular chain, sides not populated at equal spacing; the
+//!    hull points of the left and right ends fixed. *Now:* an 81-point top chain at the wall's mean
+//!    spacing (0.1 R) and equally spaced sides (`lattice::random_rect`).
+//! 2. **The disk's boundary.** §1.3 (L309): "we place mass particles in a circle … After that,
+//!    we connect all mass points with nonlinear springs using the Delaunay triangulation
+//!    algorithm"; §4.4 (L706): "irregularity of the surface of the random lattice diminishes
+//!    as the size of the disk increases". *Literal:* random points only, the full Delaunay
+//!    triangulation (`DiskOptions::LITERAL`: no boundary ring, no sliver filter). The text's
+//!    own count contradicts it (discrepancy `fig1_2_spring_count`). *Now:* a ring of
+//!    round(2√(πn)) points on the circle and the sliver filter.
+//! 3. **Roughness.** §1.3 (L345): "we generate normal random numbers whose average value is 0
+//!    and then make the initial position of particles on surfaces of both the disk and the wall
+//!    deviate with them … δ = 3 × 10⁻² R". *Literal:* every surface point displaced by plain
+//!    Gaussian numbers, one per coordinate (isotropic), never redrawn; both surfaces. The
+//!    direction is not stated; "the initial position … deviate" reads as the position vector,
+//!    so isotropic. Whether natural lengths are taken after the displacement is not stated;
+//!    we keep them after it (a stress-free rough body). *Now:* isotropic, but a draw that
+//!    would fold a triangle is redrawn (`lattice::roughness`), which truncates the Gaussian.
+//! 4. **Sampling.** §1.3 (L309): "(x_i, y_i) = (r_i cos θ_i, r_i sin θ_i), where r_i and θ_i
+//!    are uniform random numbers in the range of 0 ≤ r_i ≤ R and 0 ≤ θ_i ≤ 2π". *Literal:*
+//!    polar (`Sampling::Polar`), density ∝ 1/r. (App. B's k̂_r = R/√2 and L726's 1 + mR²/I = 3
+//!    are a uniform disk's: idealised theory values, not a statement about the lattice.)
+//!    *Now:* uniform by area.
+//! 5. **The end of a run.** Notation (L78): "t_f time when restitution period terminates";
+//!    §4 (L603): e and β from the velocities "before and after collision". Nothing on second
+//!    contacts. *Literal:* the first end of contact, as now (`stop.after` = 0); second
+//!    contacts are a diagnostic to count (a run continued 10 R/c), not part of the reading.
+//! 6. **The ensemble.** §4.1 (L616): "All of the data presented in this chapter are obtained
+//!    from the average of 100 samples in random numbers to make the roughness of the disk";
+//!    §4.3 (L659): "we prepare 100 samples of disk as the initial condition by using 100 sets
+//!    of normal random numbers". In Ch. 1–5 "normal random numbers" are the roughness's (the
+//!    lattice uses "uniform random numbers"). *Literal:* one disk lattice and one wall lattice
+//!    (with its roughness) kept fixed; the disk's roughness redrawn for each of the 100
+//!    samples. The text shows one lattice; it gives no between-lattice spread, so the reruns
+//!    use at least 5 fixed lattices and report that spread. *Now:* both lattices and both
+//!    roughnesses redrawn per sample.
+//! 7. **Units of the spring constants.** §4.1 (L616): "k_a = 1.0 × mc²/R² and k_b = 1.0 ×
+//!    10⁻³ mc²/R⁴ for the disk … For the wall, we adopt k_a = 1.0 × 10 mc²/R²"; §5.1 (L751):
+//!    "c … the one-dimensional velocity of sound". Read together — one unit m c²/R² for both
+//!    bodies, and c the one-dimensional sound speed — the words support the bond-length
+//!    reading with the disk's bond length for both bodies, as now (`unit_body` = disk;
+//!    discrepancy `random_lattice_ka_units`). The wall in its own bond length is the
+//!    alternative the sensitivity varies.
+//! 8. **The contact force beyond a spring's ends.** §1.3 (L331): "l_s is the distance between
+//!    each surface mass point of the disk and its nearest surface spring of the wall, and n^s
+//!    is the normal unit vector to the spring". *Literal:* l_s the distance to the spring (the
+//!    segment), the force always along the spring's normal, also where the nearest point is
+//!    an end. *Now:* beyond an end the force is central from that vertex
+//!    (`forces::surface`), which keeps it continuous; the literal force jumps in direction
+//!    there, and each option's energy error is to be reported.
+//! 9. **The β0 and μ0 estimators.** §4.3 (L663): "broken lines are Eq.(4.3) … The result of
+//!    simulation shows that β0 is 0.56 and μ0 is 0.18"; §4.4 (L708): "β approaches the stable
+//!    maximum value β0 = 0.56" (printed with δ = 3.0 × 10⁻³ R, a typo for 3.0 × 10⁻² R:
+//!    discrepancy `ch4_delta_typo`); §4.4 (L722): "μ0 estimated from the slope in the range
+//!    0 ≤ cot γ ≤ 2 in Fig.4.6". *Literal:* μ0 from the slope of β + 1 against cot γ on
+//!    0 ≤ cot γ ≤ 2 (Eq 4.3's sliding branch, intercept −1); β0 is not pinned to a method, so
+//!    both are reported: `beta0` (the Walton fit of Eq 4.3) and `beta0_plateau` (the mean
+//!    over cot γ ≥ 2.5, the range where the text averages e), each with its se.
 
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
 use crate::integrate::Method;

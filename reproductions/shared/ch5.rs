@@ -9,6 +9,41 @@
 //!
 //! Samples differ by seed (lattices and roughness): sample k of base seed s has seed s·1000 + k.
 //! Labels name the job exactly (`stiff_p6_s0`), so the cases of pool `ch5` share their runs.
+//!
+//! # Readings of the text (written 2026-12-21, before the runs that test them)
+//!
+//! Ch. 5 restates its scene (§5.1), so some of Ch. 4's choices (`shared/ch4.rs`, "Readings of
+//! the text") read differently here; line numbers are the dissertation's text file.
+//!
+//! - **Sampling.** L738: "we place mass points at random in a circle and a rectangle with the
+//!   same density, respectively. We place 800 mass points at random in a circle with the radius
+//!   R for the disk while we place 4000 mass points at random in a rectangle for the wall."
+//!   800/π ≈ 255 and 4000/16 = 250 points per R²: *literal:* uniform by area for both bodies
+//!   (a density ∝ 1/r, §1.3's polar recipe, would not be "the same density"), as now.
+//! - **Wall.** L738: "The width and the height of the wall are 8R and 2R … We adopt the fixed
+//!   boundary condition for the both side ends and the bottom of the wall." *Literal:* as
+//!   Ch. 4's item 1 (random points only, hull surface), sides and bottom fixed. *Now:* the
+//!   top chain and equally spaced sides of `lattice::random_rect`.
+//! - **Roughness.** L753: "we displace the surface mass points of both the disk and the wall by
+//!   generating normal random numbers with its average and standard deviation, 0 and
+//!   3 × 10⁻² R". *Literal:* plain Gaussian, isotropic, never redrawn, both bodies (Ch. 4's
+//!   item 3). *Now:* redrawn where a draw would fold a triangle.
+//! - **Ensemble.** L753: "All the data in this letter are obtained from the average of 100
+//!   samples in random numbers"; L766: "the error bar is the standard deviation of 100 samples
+//!   for each γ". "Random numbers" without "normal" covers the lattice's uniform numbers as
+//!   well: *literal:* lattices and roughness redrawn per sample, as now; the error bar is the
+//!   sample sd, not the se.
+//! - **Units.** L751: "k_a^(d) = 1.0 × mc²/R², k_a^(w) = k_a^(d)/100, and k_b^(i) = k_a^(i) ×
+//!   10⁻³/R², where m and c are the mass of each mass point and the one-dimensional velocity of
+//!   sound": the bond-length reading, the disk's bond length for both bodies (Ch. 4's item 7);
+//!   in it every soft-wall run fails (`fig5_02`), so Ch. 5's figures use the stiff reading
+//!   ([`Reading`]), a deviation recorded in `random_lattice_ka_units`.
+//! - **Disk boundary, contact force, end of a run:** as Ch. 4's items 2, 8 and 5; L751 restates
+//!   "l_s is the distance between each surface mass point of the disk and the nearest surface
+//!   spring of the wall, and n^s is the normal unit vector to the spring".
+//! - **Speeds.** L757: "We fix the initial colliding speed of the disk |v(0)| as 0.1c and set
+//!   the tangential and the normal components as v_t(0) = |v(0)| sin γ and v_n(0) = |v(0)| cos
+//!   γ", and L766: Ψ₁ = tan γ; as now.
 
 use crate::forces::FoldRule;
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};

@@ -123,6 +123,47 @@ pub const SIMULATOR: &[Discrepancy] = &[
         affects: &["fig3_02"],
     },
     Discrepancy {
+        id: "ch4_delta_typo",
+        origin: "fig4_06",
+        source: "Ch. 4.4 (\"When δ takes 3.0 × 10⁻³R, β approaches the stable maximum value β0 = 0.56\") vs Ch. 1.3 and the same paragraph",
+        issue: "The sentence that gives β0 = 0.56 prints δ = 3.0 × 10⁻³ R. The same paragraph runs δ = 2.15 × 10⁻² R → \
+                this value → \"for larger δ\", and pairs μ0 = 0.18 with δ = 3.0 × 10⁻² R; Ch. 1.3 says \"In most of our \
+                simulation … δ = 3 × 10⁻² R\", and Ch. 4.3's β0 = 0.56, μ0 = 0.18 print no δ of their own.",
+        reading: "A typo for 3.0 × 10⁻² R: β0 = 0.56 and μ0 = 0.18 are read at δ = 0.03 R (`reproductions/shared/ch4.rs`, DELTA).",
+        affects: &["fig4_06", "fig4_07"],
+    },
+    Discrepancy {
+        id: "fig1_2_spring_count",
+        origin: "simulator",
+        source: "Ch. 1.3 (\"we connect all mass points with nonlinear springs using the Delaunay triangulation\"; \
+                 \"1099 mass points and 3153 springs\", Fig. 1.2)",
+        issue: "A full Delaunay triangulation of V points with h on the hull has 3V − 3 − h edges: 3153 springs on 1099 \
+                points need h = 141 hull points. Random points in a disk, as the text builds them, give 20–40 hull \
+                points (≈ 3265 springs); the printed count fits a populated boundary or a triangulation with ≈ 110 \
+                boundary edges removed, which the text does not describe.",
+        reading: "The literal reading follows the words (random points only, every point connected: `DiskOptions::LITERAL`); \
+                  the crate's default boundary ring (round(2√(πn)) points on the circle, 118 hull points and 3176 \
+                  springs at 1099 points) and sliver filter are kept as a named variant (`lattice::random`). Which \
+                  surface the runs use is stated per case (`reproductions/shared/ch4.rs`, readings).",
+        affects: &["fig4_05", "fig4_06", "fig4_07"],
+    },
+    Discrepancy {
+        id: "ch4_point_density",
+        origin: "simulator",
+        source: "Ch. 4.1 (\"1600 for both the disk and the wall\", wall 8R × 2R), Ch. 4.4 (\"When the number of mass \
+                 points is larger than 1600, all the mass points in the rectangle cannot be connected by the Delaunay \
+                 triangulation\"), Ch. 5.1 (800 + 4000 points \"with the same density\"), Ch. 1.3 (polar sampling)",
+        issue: "Ch. 4's 1600 points in πR² and in 16R² make the wall 16/π ≈ 5× sparser than the disk, where Ch. 5 \
+                insists on the same density; Ch. 4.4 says more than 1600 points cannot be triangulated while Ch. 5 \
+                triangulates a 4000-point wall. §1.3's polar recipe (r uniform) gives a density ∝ 1/r, which is not \
+                \"the same density\" as a uniform rectangle, while App. B's k̂_r = R/√2 and 1 + mR²/I = 3 are a \
+                uniform disk's.",
+        reading: "Each chapter is read on its own words: Ch. 4 with 1600 + 1600 points and §1.3's polar sampling as its \
+                  literal reading (uniform by area as the variant); Ch. 5 with 800 + 4000 points uniform by area. The \
+                  6400-point runs of fig4_06 go beyond Ch. 4.4's stated limit, as a test of the size trend.",
+        affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+    },
+    Discrepancy {
         id: "fig5_05_caption",
         origin: "fig5_05",
         source: "Ch. 5.4, Fig. 5.5 caption (\"The relation between Ψ1 and μ in the case of hard wall\") vs its text",
