@@ -85,6 +85,8 @@ fn bad_parameters_are_named() {
         sampling: Default::default(),
         roughness: 0.0,
         roughness_mode: Default::default(),
+        roughness_draw: Default::default(),
+        roughness_seed: None,
         options: Default::default(),
     };
     let err = spec.build().unwrap_err().to_string();

@@ -7,7 +7,7 @@ pub mod surface;
 pub mod walls;
 
 pub use springs::{DashpotMode, SpringLaw, Springs};
-pub use surface::{ContactSummary, FoldRule, SurfaceContact};
+pub use surface::{ContactSummary, FoldRule, SpringEnds, SurfaceContact};
 pub use walls::{BodyForce, PotentialWall};
 
 use crate::error::Fault;

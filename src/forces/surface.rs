@@ -136,6 +136,7 @@ pub struct SurfaceContact {
     v0: f64,
     l_th: f64,
     folds: FoldRule,
+    ends: SpringEnds,
     /// Largest global index in either set (for the length check of the input slices).
     max_index: usize,
     grid: SegmentGrid,
@@ -165,6 +166,31 @@ impl FoldRule {
     /// choose a rule serialise exactly as before the rule existed).
     pub fn is_nearest(&self) -> bool {
         *self == FoldRule::Nearest
+    }
+}
+
+/// The force's direction where a disk point's nearest point on its nearest wall spring is
+/// one of the spring's ends (the foot of the perpendicular falls outside the spring).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SpringEnds {
+    /// Central from that end (the vertex): the force is continuous across the end and
+    /// conservative (the potential depends on the distance to the chain only). The default,
+    /// and every scene's rule before this option existed.
+    #[default]
+    Vertex,
+    /// Along the spring's normal n^s there too, as Eq 1.15's "n^s is the normal unit vector
+    /// to the spring" reads literally (l_s still the distance to the spring, i.e. to that
+    /// end). The force then jumps in direction where the nearest spring changes at a vertex
+    /// and is not the gradient of a potential: the energy error measures it. Applies with
+    /// [`FoldRule::Nearest`]; [`FoldRule::Facing`]'s vertex candidates stay central.
+    Normal,
+}
+
+impl SpringEnds {
+    /// Whether this is the default (for `skip_serializing_if`).
+    pub fn is_vertex(&self) -> bool {
+        *self == SpringEnds::Vertex
     }
 }
 
@@ -547,6 +573,7 @@ impl SurfaceContact {
             v0,
             l_th,
             folds: FoldRule::Nearest,
+            ends: SpringEnds::Vertex,
             max_index,
             grid: SegmentGrid::default(),
             near: Vec::new(),
@@ -683,7 +710,11 @@ impl SurfaceContact {
                     }
                 }
                 let wb = if at_start { 0.0 } else { 1.0 };
-                Some(Pair { point: pi, a, b, l, nx: rx / l, ny: ry / l, wb })
+                let (nx, ny) = match self.ends {
+                    SpringEnds::Vertex => (rx / l, ry / l),
+                    SpringEnds::Normal => seg.normal(),
+                };
+                Some(Pair { point: pi, a, b, l, nx, ny, wb })
             }
         }
     }
@@ -735,6 +766,12 @@ impl SurfaceContact {
     /// The same contact with the rule for folded chains `folds` (default [`FoldRule::Nearest`]).
     pub fn with_folds(mut self, folds: FoldRule) -> Self {
         self.folds = folds;
+        self
+    }
+
+    /// The same contact with the force at a spring's ends along `ends`.
+    pub fn with_ends(mut self, ends: SpringEnds) -> Self {
+        self.ends = ends;
         self
     }
 

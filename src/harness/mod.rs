@@ -107,6 +107,14 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      the new checks (test own_scenes), their energies are far above the floor, and \
      `restitution verify-cache` reproduced a sample of every case's runs bit for bit.",
     ),
+    (
+        "27d4da0151317518",
+        "before the options for Ch. 4–5's unstated choices (2026-12-21): random_disk gains \
+     roughness_draw and roughness_seed, random_rect roughness_draw and surface, surface_contact \
+     ends; each default (redraw, none, chain, vertex) keeps the old code path and is left out \
+     of the scene JSON, so every job serialises as before (test reading_options). Checked by \
+     `restitution verify-cache` over every case.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

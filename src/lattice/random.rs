@@ -404,6 +404,98 @@ pub fn random_rect(
     Ok(l)
 }
 
+/// How [`random_rect`]'s surface and sides are made (scene JSON: `random_rect.surface`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RectSurface {
+    /// The four sides populated at the mean spacing, the top a straight chain
+    /// ([`random_rect`]). The default.
+    #[default]
+    Chain,
+    /// Uniform random points only, as Ch. 1.3 reads ("x_i and y_i are uniform random
+    /// numbers"): the surface is the top of the convex hull ([`random_rect_hull`]).
+    Hull,
+}
+
+impl RectSurface {
+    /// Whether this is the default, [`RectSurface::Chain`] (left out of the scene JSON).
+    pub fn is_chain(&self) -> bool {
+        *self == RectSurface::Chain
+    }
+}
+
+/// Random wall of uniform random points only (Ch. 1.3 read literally): `n` points in
+/// `x ∈ [−width/2, width/2]`, `y ∈ [−height, 0]`, Delaunay triangulation, renumbered.
+///
+/// - `top`: the hull's top chain, left to right: the counter-clockwise hull loop from its
+///   rightmost vertex to its leftmost (hull edges, so a chain of bonds). Its interior points
+///   are roughened, as [`random_rect`]'s. With 1600 points in 8R × 2R its facets are far
+///   longer than the mean spacing: the convex hull of random points has few vertices.
+/// - `left`, `right` (bottom to top), `bottom` (left to right): every point within one mean
+///   spacing `s = √(width · height / n)` of that side (≈ height/s points at each end: 20 for
+///   1600 points in 8R × 2R, like the populated column of [`random_rect`]), the points a
+///   fixed "side end" holds. They are sets, not chains.
+///
+/// # Errors
+/// As [`random_rect`]; [`LatticeError::Triangulation`] if the hull's top has fewer than 3 points.
+pub fn random_rect_hull(
+    n: usize,
+    width: f64,
+    height: f64,
+    roughness: Roughness,
+    rng: &mut impl rand::Rng,
+) -> Result<Lattice, LatticeError> {
+    check_count(n, 4)?;
+    check_length("width", width)?;
+    check_length("height", height)?;
+    roughness.validate()?;
+    let s = (width * height / n as f64).sqrt();
+    let (x0, y0) = (-0.5 * width, -height);
+    let (x1, y1) = (x0 + width, 0.0);
+    let mut points = Vec::with_capacity(n);
+    while points.len() < n {
+        let p = [x0 + width * open01(rng), y0 + height * open01(rng)];
+        if p[0] < x1 && p[1] < y1 {
+            points.push(p);
+        }
+    }
+    let triangles = delaunay_triangles(&points)?;
+    let mut l = from_triangles(points, triangles)?;
+    l.spacing = s;
+    l.renumber_for_locality();
+    let b = l.boundary.clone();
+    let m = b.len();
+    let at = |k: usize| l.points[b[k] as usize];
+    let right = (0..m).max_by(|&i, &j| at(i)[0].total_cmp(&at(j)[0]).then(at(i)[1].total_cmp(&at(j)[1]))).unwrap_or(0);
+    let left = (0..m).min_by(|&i, &j| at(i)[0].total_cmp(&at(j)[0]).then(at(j)[1].total_cmp(&at(i)[1]))).unwrap_or(0);
+    let mut top = Vec::new();
+    let mut k = right;
+    loop {
+        top.push(b[k]);
+        if k == left || top.len() > m {
+            break;
+        }
+        k = (k + 1) % m;
+    }
+    top.reverse();
+    if top.len() < 3 {
+        return Err(LatticeError::Triangulation(format!("the hull's top has {} points; need at least 3", top.len())));
+    }
+    let strip = |inside: &dyn Fn([f64; 2]) -> bool, along: usize| {
+        let mut v: Vec<u32> = (0..l.points.len() as u32).filter(|&i| inside(l.points[i as usize])).collect();
+        v.sort_by(|&a, &c| l.points[a as usize][along].total_cmp(&l.points[c as usize][along]));
+        v
+    };
+    l.left = strip(&|p| p[0] < x0 + s, 1);
+    l.right = strip(&|p| p[0] > x1 - s, 1);
+    l.bottom = strip(&|p| p[1] < y0 + s, 0);
+    l.top = top;
+    let surface = l.top[1..l.top.len() - 1].to_vec();
+    roughen(&mut l, &surface, roughness, rng)?;
+    l.spacing = l.mean_rest();
+    Ok(l)
+}
+
 /// Random band for measuring Young's modulus and Poisson's ratio (Ch. 4.1, Fig. 4.3, 348
 /// points): `n` points in `x ∈ [−length/2, length/2]`, `y ∈ [−width/2, width/2]`.
 ///

@@ -5,15 +5,16 @@
 //! at the displaced points are taken from the displaced positions, so the rough body is
 //! at rest (stress free) in its rough shape.
 //!
-//! A draw that would fold the mesh (make a triangle at the displaced point clockwise or
-//! flat) is drawn again for that point, at most [`MAX_REDRAWS`] times, so that the
+//! By default ([`RoughnessDraw::Redraw`]) a draw that would fold the mesh (make a triangle
+//! at the displaced point clockwise or flat) is drawn again for that point, at most [`MAX_REDRAWS`] times, so that the
 //! triangles stay counter-clockwise at build time (the inverted-cell diagnostics rely on
 //! it). This truncates the Gaussian, noticeably at the dissertation's densities, where
 //! `delta = 0.03 R` is comparable to the surface spacing: with isotropic noise, 19 % (disk
 //! of 800 points) to 30–37 % (disk of 1600) of single draws fold a triangle, and the realised
 //! rms displacement per coordinate is ≈ 0.025 R (disk, 1600 points), 0.027 R (disk, 800),
 //! 0.028 R (wall of 1600 points in 8R × 2R), 0.026 R (wall of 4000), against 0.030 R asked
-//! (polar sampling for the disks, 20 samples each).
+//! (polar sampling for the disks, 20 samples each). [`RoughnessDraw::Plain`] keeps every
+//! first draw: plain Gaussian numbers, folds and all.
 
 use rand::RngExt;
 use rand_distr::StandardNormal;
@@ -37,6 +38,28 @@ pub enum RoughnessMode {
     Normal,
 }
 
+/// What is done with a draw that would fold a triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RoughnessDraw {
+    /// Draw that point again (up to [`MAX_REDRAWS`] times): the triangles stay
+    /// counter-clockwise, and the Gaussian is truncated (module docs). The default.
+    #[default]
+    Redraw,
+    /// Keep the first draw, folded or not: plain Gaussian numbers, as Ch. 1.3's "make the
+    /// initial position of particles on surfaces … deviate with them" reads. A folded
+    /// triangle is a spring network like any other (its springs are at rest in the rough
+    /// shape), but the inverted-cell check (`checks.inversion_every`) no longer applies.
+    Plain,
+}
+
+impl RoughnessDraw {
+    /// Whether this is the default, [`RoughnessDraw::Redraw`] (left out of the scene JSON).
+    pub fn is_redraw(&self) -> bool {
+        *self == RoughnessDraw::Redraw
+    }
+}
+
 /// Gaussian surface roughness.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Roughness {
@@ -44,6 +67,9 @@ pub struct Roughness {
     pub delta: f64,
     /// Direction of the displacement.
     pub mode: RoughnessMode,
+    /// What a folding draw does.
+    #[serde(default)]
+    pub draw: RoughnessDraw,
 }
 
 impl Default for Roughness {
@@ -55,16 +81,21 @@ impl Default for Roughness {
 
 impl Roughness {
     /// Smooth surface (no displacement).
-    pub const NONE: Roughness = Roughness { delta: 0.0, mode: RoughnessMode::Isotropic };
+    pub const NONE: Roughness = Roughness { delta: 0.0, mode: RoughnessMode::Isotropic, draw: RoughnessDraw::Redraw };
 
     /// Isotropic noise of standard deviation `delta`.
     pub fn isotropic(delta: f64) -> Self {
-        Roughness { delta, mode: RoughnessMode::Isotropic }
+        Roughness { delta, mode: RoughnessMode::Isotropic, draw: RoughnessDraw::Redraw }
     }
 
     /// Noise of standard deviation `delta` along the surface normal.
     pub fn normal(delta: f64) -> Self {
-        Roughness { delta, mode: RoughnessMode::Normal }
+        Roughness { delta, mode: RoughnessMode::Normal, draw: RoughnessDraw::Redraw }
+    }
+
+    /// The same roughness with folding draws handled by `draw`.
+    pub fn with_draw(self, draw: RoughnessDraw) -> Self {
+        Roughness { draw, ..self }
     }
 
     /// The dissertation's value, `delta = 3e-2 radius`, isotropic (Ch. 1.3, 5.1).
@@ -151,7 +182,7 @@ pub fn roughen(
                 let [a, b, c] = lattice.triangles[t as usize].map(|u| lattice.points[u as usize]);
                 orient(a, b, c) <= 0.0
             });
-            if !folds {
+            if !folds || roughness.draw == RoughnessDraw::Plain {
                 accepted = true;
                 break;
             }

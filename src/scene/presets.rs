@@ -272,6 +272,8 @@ fn random_disk_on_random_wall(
                     sampling: Sampling::Uniform,
                     roughness,
                     roughness_mode: Default::default(),
+                    roughness_draw: Default::default(),
+                    roughness_seed: None,
                     options: Default::default(),
                 },
                 springs: SpringsSpec {
@@ -289,7 +291,14 @@ fn random_disk_on_random_wall(
             },
             BodySpec {
                 name: "wall".into(),
-                lattice: LatticeSpec::RandomRect { n: wall.0, width: 8.0, height: 2.0, roughness },
+                lattice: LatticeSpec::RandomRect {
+                    n: wall.0,
+                    width: 8.0,
+                    height: 2.0,
+                    roughness,
+                    roughness_draw: Default::default(),
+                    surface: Default::default(),
+                },
                 springs: SpringsSpec {
                     nearest: wall.1,
                     next_nearest: None,
@@ -311,6 +320,7 @@ fn random_disk_on_random_wall(
             v0: a0 / 2.0,
             l_th: None,
             folds: Default::default(),
+            ends: Default::default(),
         }],
         integrator: Method::ForestRuth,
         dt: 1e-3,
@@ -350,6 +360,8 @@ pub fn random_disk_on_potential_wall(n: usize, eta: f64, load: f64, v: f64, gap:
                 sampling: Sampling::Uniform,
                 roughness: 0.0,
                 roughness_mode: Default::default(),
+                roughness_draw: Default::default(),
+                roughness_seed: None,
                 options: Default::default(),
             },
             springs: SpringsSpec {
@@ -466,6 +478,7 @@ pub fn elastic_wall_ch3(
             v0: a0 * d0 / 2.0,
             l_th: None,
             folds: Default::default(),
+            ends: Default::default(),
         }],
         integrator: Method::ForestRuth,
         dt: 1e-2,

@@ -13,10 +13,14 @@
 use super::sim::{Body, Checks, Sim};
 use super::StiffnessUnit;
 use crate::error::{num, ParamError, SimError};
-use crate::forces::{BodyForce, DashpotMode, FoldRule, Model, PotentialWall, SpringLaw, Springs, SurfaceContact};
+use crate::forces::{
+    BodyForce, DashpotMode, FoldRule, Model, PotentialWall, SpringEnds, SpringLaw, Springs, SurfaceContact,
+};
 use crate::initial;
 use crate::integrate::{Method, State};
-use crate::lattice::{self, BondClass, DiskOptions, Interior, Lattice, Roughness, RoughnessMode};
+use crate::lattice::{
+    self, BondClass, DiskOptions, Interior, Lattice, RectSurface, Roughness, RoughnessDraw, RoughnessMode,
+};
 use serde::{Deserialize, Serialize};
 
 /// A whole scene.
@@ -155,6 +159,17 @@ pub enum LatticeSpec {
         /// Direction of the roughness displacement.
         #[serde(default)]
         roughness_mode: RoughnessMode,
+        /// What a roughness draw that would fold a triangle does (default `redraw`; `plain`
+        /// keeps plain Gaussian numbers, Ch. 1.3 read literally).
+        #[serde(default, skip_serializing_if = "RoughnessDraw::is_redraw")]
+        roughness_draw: RoughnessDraw,
+        /// Seed of the roughness draws alone. Default (absent): the roughness is drawn from
+        /// the body's random stream after its points, as always. Given: the points come from
+        /// the scene seed as before and the roughness from this seed, so a fixed lattice can
+        /// be given many roughnesses (Ch. 4.3's "100 samples of disk … by using 100 sets of
+        /// normal random numbers", read literally).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        roughness_seed: Option<u64>,
         /// Ring of boundary points and sliver filter (default: both on; see
         /// [`DiskOptions`]; `DiskOptions::LITERAL` is the dissertation's bare sampling).
         #[serde(default)]
@@ -197,6 +212,13 @@ pub enum LatticeSpec {
         /// Top-surface roughness δ, R; 0 = smooth.
         #[serde(default)]
         roughness: f64,
+        /// What a roughness draw that would fold a triangle does (as for `random_disk`).
+        #[serde(default, skip_serializing_if = "RoughnessDraw::is_redraw")]
+        roughness_draw: RoughnessDraw,
+        /// Its surface and sides: `chain` (default: populated at the mean spacing) or `hull`
+        /// (uniform random points only; the surface is the hull's top, Ch. 1.3 read literally).
+        #[serde(default, skip_serializing_if = "RectSurface::is_chain")]
+        surface: RectSurface,
     },
 }
 
@@ -247,6 +269,11 @@ pub enum InteractionSpec {
         /// Eq 1.15 as printed: a penetration) or `facing` (for soft walls whose surface folds).
         #[serde(default, skip_serializing_if = "FoldRule::is_nearest")]
         folds: FoldRule,
+        /// The force's direction where the nearest point of the nearest spring is one of its
+        /// ends: `vertex` (default, central from the end) or `normal` (along the spring's
+        /// normal, Eq 1.15 read literally; see [`SpringEnds`]).
+        #[serde(default, skip_serializing_if = "SpringEnds::is_vertex")]
+        ends: SpringEnds,
     },
     /// Uniform gravity g on every point of a body (force m g per point).
     Gravity {
@@ -370,7 +397,7 @@ fn lattice_points(spec: &LatticeSpec, at: &str) -> Result<f64, ParamError> {
             length("width", width)?;
             n as f64
         }
-        LatticeSpec::RandomRect { n, width, height, roughness } => {
+        LatticeSpec::RandomRect { n, width, height, roughness, .. } => {
             count(n, 4)?;
             length("width", width)?;
             length("height", height)?;
@@ -649,12 +676,13 @@ impl SceneSpec {
                     }
                     model.walls.push(PotentialWall { a0: *a0, v0: *v0, y_wall: *y_wall, points: pts });
                 }
-                InteractionSpec::SurfaceContact { disk, wall, a0, v0, l_th, folds } => {
+                InteractionSpec::SurfaceContact { disk, wall, a0, v0, l_th, folds, ends } => {
                     let (d, w) = (body(disk), body(wall));
                     let l = l_th.unwrap_or(d.spacing);
                     let c = SurfaceContact::new(d.boundary.clone(), w.top.clone(), *a0, *v0, l)
                         .map_err(|e| ParamError::new(format!("interactions[{k}].{}", e.name), e.reason))?
-                        .with_folds(*folds);
+                        .with_folds(*folds)
+                        .with_ends(*ends);
                     model.contacts.push(c);
                 }
                 InteractionSpec::Gravity { body: name, g } => {
@@ -702,9 +730,30 @@ pub fn build_lattice(spec: &LatticeSpec, rng: &mut impl rand::Rng) -> Result<Lat
             lattice::triangular_disk(radius_over_d0, 1.0 / radius_over_d0, theta)
         }
         LatticeSpec::SquareRect { nx, ny, spacing } => lattice::square_rect(nx, ny, spacing),
-        LatticeSpec::RandomDisk { n, radius, sampling, roughness, roughness_mode, options } => {
-            let r = Roughness { delta: roughness, mode: roughness_mode };
-            lattice::random_disk_with(n, radius, sampling, r, &options, rng)
+        LatticeSpec::RandomDisk {
+            n,
+            radius,
+            sampling,
+            roughness,
+            roughness_mode,
+            roughness_draw,
+            roughness_seed,
+            options,
+        } => {
+            let r = Roughness { delta: roughness, mode: roughness_mode, draw: roughness_draw };
+            match roughness_seed {
+                None => lattice::random_disk_with(n, radius, sampling, r, &options, rng),
+                Some(seed) => {
+                    // The same points as without roughness (roughen draws nothing at δ = 0),
+                    // then the roughness from its own stream, as random_disk_with applies it.
+                    let mut lat = lattice::random_disk_with(n, radius, sampling, Roughness::NONE, &options, rng)?;
+                    let surface = lat.boundary.clone();
+                    let mut own = crate::initial::rng_for(seed);
+                    lattice::roughen(&mut lat, &surface, r, &mut own)?;
+                    lat.spacing = lat.mean_rest();
+                    Ok(lat)
+                }
+            }
         }
         LatticeSpec::MixedDisk { interior, n, exterior_width, theta, roughness } => {
             let w = exterior_width.unwrap_or_else(|| lattice::default_exterior_width(n, 1.0));
@@ -717,8 +766,12 @@ pub fn build_lattice(spec: &LatticeSpec, rng: &mut impl rand::Rng) -> Result<Lat
             Ok(lat)
         }
         LatticeSpec::RandomBand { n, length, width } => lattice::random_band(n, length, width, rng),
-        LatticeSpec::RandomRect { n, width, height, roughness } => {
-            lattice::random_rect(n, width, height, Roughness::isotropic(roughness), rng)
+        LatticeSpec::RandomRect { n, width, height, roughness, roughness_draw, surface } => {
+            let r = Roughness::isotropic(roughness).with_draw(roughness_draw);
+            match surface {
+                RectSurface::Chain => lattice::random_rect(n, width, height, r, rng),
+                RectSurface::Hull => lattice::random_rect_hull(n, width, height, r, rng),
+            }
         }
     }
 }
