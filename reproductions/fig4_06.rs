@@ -481,8 +481,11 @@ impl Reproduction for Case {
         // β0 as the text's "stable maximum value" (Ch. 4.4): the mean β of the main series over
         // cot γ ≥ 2.5, the range where Ch. 4.3 averages e; beside the Walton fit's β0, not
         // instead of it (shared/ch4.rs, readings, item 9).
-        let far: Vec<f64> =
-            ch4::samples_of(runs, MAIN, "beta").into_iter().filter(|(c, _)| *c >= ch4::E_RANGE.0 - 1e-9).map(|(_, b)| b).collect();
+        let far: Vec<f64> = ch4::samples_of(runs, MAIN, "beta")
+            .into_iter()
+            .filter(|(c, _)| *c >= ch4::E_RANGE.0 - 1e-9)
+            .map(|(_, b)| b)
+            .collect();
         if let Some(p) = Point::reduce(0.0, &far) {
             out.values.insert("beta0_plateau".into(), p.mean);
             out.notes.push(format!(

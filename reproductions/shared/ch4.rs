@@ -105,6 +105,14 @@
 //!    0 ≤ cot γ ≤ 2 (Eq 4.3's sliding branch, intercept −1); β0 is not pinned to a method, so
 //!    both are reported: `beta0` (the Walton fit of Eq 4.3) and `beta0_plateau` (the mean
 //!    over cot γ ≥ 2.5, the range where the text averages e), each with its se.
+//!
+//! The scene JSON reaches every choice (README, "Scene JSON");
+//! `scene::presets::SurfaceReading::literal_ch4` sets the literal reading — 1
+//! `random_rect.surface = hull`, 2 `DiskOptions::LITERAL`, 3 `roughness_draw = plain` on both
+//! bodies, 4 `sampling = polar`, 6 a fixed scene seed with the disk's `roughness_seed` per
+//! sample, 7 `unit_body` = disk (unchanged), 8 `surface_contact.ends = normal` — and
+//! `SurfaceReading::PRESENT` the runs above. `examples/ch4_readings.rs` compares them on
+//! paired samples.
 
 use crate::harness::{Fidelity, Job, Point, RunConfig, RunResult, RunSpec, Series};
 use crate::integrate::Method;

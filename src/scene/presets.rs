@@ -488,3 +488,88 @@ pub fn elastic_wall_ch3(
         dashpot: Default::default(),
     }
 }
+
+/// The readings of Ch. 4–5's unstated choices, applied to an oblique disk–wall scene
+/// ([`oblique_ch4`], [`oblique_ch5`]); `reproductions/shared/ch4.rs` ("Readings of the
+/// text") quotes the text for each field. [`SurfaceReading::PRESENT`] is what every case
+/// ran before the readings were written down; [`SurfaceReading::LITERAL_CH4`] is Ch. 4's
+/// words read literally.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceReading {
+    /// The wall's surface and sides (choice 1).
+    pub wall_surface: crate::lattice::RectSurface,
+    /// The disk's boundary ring and sliver filter (choice 2).
+    pub disk_options: crate::lattice::DiskOptions,
+    /// A folding roughness draw, on both bodies (choice 3).
+    pub roughness_draw: crate::lattice::RoughnessDraw,
+    /// The disk's point sampling (choice 4).
+    pub sampling: Sampling,
+    /// The ensemble (choice 6): `Some(k)` keeps both lattices (and the wall's roughness) of
+    /// lattice `k` — the scene seed becomes `k` — and redraws only the disk's roughness,
+    /// from the sample's own seed; `None` redraws everything per sample.
+    pub fixed_lattice: Option<u64>,
+    /// The wall's spring constants in its own bond length instead of the disk's (choice 7).
+    pub wall_own_unit: bool,
+    /// The contact force beyond a spring's ends (choice 8).
+    pub ends: crate::forces::SpringEnds,
+}
+
+impl SurfaceReading {
+    /// The readings every case ran before 2026-12-21: populated wall chain, boundary ring and
+    /// sliver filter, redrawn folding draws, uniform sampling, everything redrawn per sample,
+    /// the disk's bond length for both bodies, central force beyond a spring's end.
+    pub const PRESENT: SurfaceReading = SurfaceReading {
+        wall_surface: crate::lattice::RectSurface::Chain,
+        disk_options: crate::lattice::DiskOptions { ring: true, sliver_factor: Some(3.0) },
+        roughness_draw: crate::lattice::RoughnessDraw::Redraw,
+        sampling: Sampling::Uniform,
+        fixed_lattice: None,
+        wall_own_unit: false,
+        ends: crate::forces::SpringEnds::Vertex,
+    };
+
+    /// Ch. 4's words read literally: hull-surfaced wall of random points, no ring or sliver
+    /// filter, plain Gaussian roughness, polar sampling, fixed lattice `lattice` with the
+    /// disk's roughness redrawn per sample, the disk's bond length for both bodies (the unit
+    /// reading the words support together), force along the spring's normal everywhere.
+    pub const fn literal_ch4(lattice: u64) -> SurfaceReading {
+        SurfaceReading {
+            wall_surface: crate::lattice::RectSurface::Hull,
+            disk_options: crate::lattice::DiskOptions::LITERAL,
+            roughness_draw: crate::lattice::RoughnessDraw::Plain,
+            sampling: Sampling::Polar,
+            fixed_lattice: Some(lattice),
+            wall_own_unit: false,
+            ends: crate::forces::SpringEnds::Normal,
+        }
+    }
+
+    /// Applies the reading to an oblique scene whose body 0 is the random disk and body 1 the
+    /// random wall; `sample_seed` is the sample's own seed (the scene's seed under
+    /// `fixed_lattice: None`, the disk roughness's seed otherwise). Heights are unchanged:
+    /// [`oblique_ch4`]'s start lift does not depend on the lattices (a scene that then starts
+    /// in contact is rejected when it is built).
+    pub fn apply(&self, spec: &mut SceneSpec, sample_seed: u64) {
+        if let LatticeSpec::RandomDisk { sampling, roughness_draw, roughness_seed, options, .. } =
+            &mut spec.bodies[0].lattice
+        {
+            *sampling = self.sampling;
+            *roughness_draw = self.roughness_draw;
+            *options = self.disk_options;
+            *roughness_seed = self.fixed_lattice.map(|_| sample_seed);
+        }
+        if let LatticeSpec::RandomRect { roughness_draw, surface, .. } = &mut spec.bodies[1].lattice {
+            *roughness_draw = self.roughness_draw;
+            *surface = self.wall_surface;
+        }
+        if self.wall_own_unit {
+            spec.bodies[1].springs.unit_body = None;
+        }
+        for it in &mut spec.interactions {
+            if let InteractionSpec::SurfaceContact { ends, .. } = it {
+                *ends = self.ends;
+            }
+        }
+        spec.seed = self.fixed_lattice.unwrap_or(sample_seed);
+    }
+}
