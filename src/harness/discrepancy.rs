@@ -133,6 +133,38 @@ pub const SIMULATOR: &[Discrepancy] = &[
         affects: &["fig4_06", "fig4_07"],
     },
     Discrepancy {
+        id: "ch4_5_unstated_choices",
+        origin: "simulator",
+        source: "Ch. 1.3, 4.1–4.4, 5.1 (quoted item by item in reproductions/shared/ch4.rs and ch5.rs, \"Readings of the text\")",
+        issue: "The surfaces the disk and the wall present to each other rest on choices the text does not make in so \
+                many words: (1) the wall's surface and sides (\"x_i and y_i are uniform random numbers\"; \"fixed \
+                boundary condition for both side ends\"); (2) the disk's boundary (\"we connect all mass points … \
+                using the Delaunay triangulation\"); (3) the roughness draw (\"normal random numbers whose average value \
+                is 0 … make the initial position of particles on surfaces of both the disk and the wall deviate with \
+                them\"); (4) the sampling (\"r_i and θ_i are uniform random numbers\"); (5) the end of a run (t_f, \
+                \"time when restitution period terminates\"); (6) the ensemble (\"100 samples of disk … by using 100 sets \
+                of normal random numbers\"); (7) the units (\"k_a = 1.0 × mc²/R²\" with c \"the one-dimensional \
+                velocity of sound\"); (8) the force beyond a spring's end (\"n^s is the normal unit vector to the \
+                spring\"); (9) the β0 estimator (\"β approaches the stable maximum value β0\"; \"broken lines are \
+                Eq.(4.3)\").",
+        reading: "Written down before the runs that test them (2026-12-21). Literal reading of Ch. 4 \
+                  (scene::presets::SurfaceReading::literal_ch4): (1) random points only, the hull's top as the surface \
+                  (random_rect.surface = hull); (2) no boundary ring, no sliver filter (DiskOptions::LITERAL); (3) plain \
+                  Gaussian, isotropic, never redrawn (roughness_draw = plain); (4) polar sampling; (5) the first end of \
+                  contact, as now; (6) fixed lattices, the disk's roughness redrawn per sample (roughness_seed); (7) the \
+                  disk's bond length for both bodies, as now; (8) along the spring's normal everywhere (ends = normal); \
+                  (9) both `beta0` (Walton fit) and `beta0_plateau` (mean over cot γ ≥ 2.5), and μ0 from the slope on \
+                  0 ≤ cot γ ≤ 2. Ch. 5 reads (4) as uniform by area (\"with the same density\") and (6) as everything \
+                  redrawn (\"100 samples in random numbers\"). Every run so far uses SurfaceReading::PRESENT (populated \
+                  wall chain, ring and sliver filter, redrawn draws, uniform sampling, all redrawn, central force at \
+                  the ends). First paired probe (examples/ch4_readings, 8 samples × cot γ = 10, 5, 3.33, 1, 0.5, \
+                  4 fixed lattices): literal e = 0.665 ± 0.043 on cot γ ≥ 2.5, β = −0.11 ± 0.38 there and −0.89 ± 0.05 \
+                  on cot γ ≤ 1; present minus literal: Δβ(cot γ ≤ 1) = +0.28 ± 0.10, Δβ(cot γ ≥ 2.5) = +0.27 ± 0.60. \
+                  Per-impact β at large cot γ scatters by ≈ 1, so resolving a Δβ0 of 0.05 needs ≈ 1000 paired \
+                  samples per cell.",
+        affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
+    },
+    Discrepancy {
         id: "fig1_2_spring_count",
         origin: "simulator",
         source: "Ch. 1.3 (\"we connect all mass points with nonlinear springs using the Delaunay triangulation\"; \
