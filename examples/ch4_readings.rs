@@ -11,8 +11,9 @@
 //! cot γ ≤ 1 (the sliding branch), and their paired differences from the literal reading;
 //! the failed runs and the largest energy error.
 //!
-//! `cargo run --release --example ch4_readings -- [samples] [lattices] [tan,...]`
-//! (default `-- 6 3 0.1,0.2,0.3,1,2`).
+//! `cargo run --release --example ch4_readings -- [samples] [lattices] [tan,...] [variant,...]`
+//! (default `-- 6 3 0.1,0.2,0.3,1,2`, every variant; names as printed, e.g.
+//! `present,1+8 chain+vertex` — the literal reading always runs).
 
 use rayon::prelude::*;
 use restitution::forces::SpringEnds;
@@ -41,6 +42,10 @@ fn variants() -> Vec<(&'static str, SurfaceReading)> {
         ("6 all redrawn", SurfaceReading { fixed_lattice: None, ..lit }),
         ("7 wall own unit", SurfaceReading { wall_own_unit: true, ..lit }),
         ("8 vertex ends", SurfaceReading { ends: SpringEnds::Vertex, ..lit }),
+        // The wall's chain needs the vertex rule (with `normal` its short facets make the force
+        // jump often enough to fail the energy check): the chain's effect, switched with it.
+        ("1+8 chain+vertex", SurfaceReading { wall_surface: RectSurface::Chain, ends: SpringEnds::Vertex, ..lit }),
+        ("present+hull wall", SurfaceReading { wall_surface: RectSurface::Hull, ..p }),
     ]
 }
 
@@ -52,7 +57,12 @@ fn main() {
         .next()
         .map(|s| s.split(',').map(|x| x.parse().expect("tan γ list")).collect())
         .unwrap_or_else(|| vec![0.1, 0.2, 0.3, 1.0, 2.0]);
-    let vars = variants();
+    // Optional: the variants to run (comma-separated names; the literal reading always runs).
+    let only: Option<Vec<String>> = args.next().map(|s| s.split(',').map(str::to_string).collect());
+    let vars: Vec<_> = variants()
+        .into_iter()
+        .filter(|(name, _)| *name == "literal" || only.as_ref().is_none_or(|o| o.iter().any(|x| x == name)))
+        .collect();
     // (variant, sample, tan) → (e, β, energy error) or the error.
     let mut jobs: Vec<(usize, u64, f64)> = Vec::new();
     for v in 0..vars.len() {
