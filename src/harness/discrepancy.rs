@@ -160,8 +160,11 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   the ends). First paired probe (examples/ch4_readings, 8 samples × cot γ = 10, 5, 3.33, 1, 0.5, \
                   4 fixed lattices): literal e = 0.665 ± 0.043 on cot γ ≥ 2.5, β = −0.11 ± 0.38 there and −0.89 ± 0.05 \
                   on cot γ ≤ 1; present minus literal: Δβ(cot γ ≤ 1) = +0.28 ± 0.10, Δβ(cot γ ≥ 2.5) = +0.27 ± 0.60. \
-                  Per-impact β at large cot γ scatters by ≈ 1, so resolving a Δβ0 of 0.05 needs ≈ 1000 paired \
-                  samples per cell.",
+                  Second probe (16 samples, same angles): the wall's surface dominates — literal with the present \
+                  populated chain (and vertex ends) gives β = 0.67 ± 0.18 on cot γ ≥ 2.5 and −0.11 ± 0.05 on cot γ ≤ 1 \
+                  (Δβ sliding +0.81 ± 0.06, energy error up to 8·10⁻³), the present reading with the literal hull wall \
+                  −1.11 ± 0.11 and −1.01 ± 0.01 (a 13-facet hull top is a nearly smooth plane). Per-impact β at large \
+                  cot γ scatters by ≈ 1, so resolving a Δβ0 of 0.05 needs ≈ 1000 paired samples per cell.",
         affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {
