@@ -321,6 +321,54 @@ fn read_text(path: &Path) -> Res<String> {
     }
 }
 
+/// Narrows the path of a scene parse error that stops at an internally tagged object
+/// (`bodies[0].lattice`, `interactions[1]`: serde buffers those, so the path of the field
+/// inside is lost) to the field itself, when the message quotes the offending value
+/// (`` invalid value: integer `-1` ``, `` unknown variant `bogus` ``, `` invalid type: string "x" ``)
+/// and exactly one field of that object holds it. Otherwise the error is returned as it was.
+fn refine_path(text: &str, e: ParamError) -> ParamError {
+    let quoted = |open: char, close: char| -> Option<String> {
+        let start = e.reason.find(open)? + 1;
+        let len = e.reason[start..].find(close)?;
+        Some(e.reason[start..start + len].to_string())
+    };
+    let Some(literal) = quoted('`', '`').or_else(|| quoted('"', '"')) else { return e };
+    let Ok(root) = serde_json::from_str::<serde_json::Value>(text) else { return e };
+    // Walk the error's path: `a.b[2].c`.
+    let mut node = &root;
+    for part in e.name.split('.') {
+        let (key, rest) = part.split_once('[').unwrap_or((part, ""));
+        if !key.is_empty() {
+            let Some(next) = node.get(key) else { return e };
+            node = next;
+        }
+        for idx in rest.split('[').filter(|x| !x.is_empty()) {
+            let Some(next) = idx.trim_end_matches(']').parse::<usize>().ok().and_then(|i| node.get(i)) else {
+                return e;
+            };
+            node = next;
+        }
+    }
+    let Some(fields) = node.as_object().filter(|o| o.contains_key("kind")) else { return e };
+    let matches: Vec<&String> = fields
+        .iter()
+        .filter(|(k, v)| {
+            *k != "kind"
+                && match v {
+                    serde_json::Value::String(s) => *s == literal,
+                    serde_json::Value::Number(n) => n.to_string() == literal,
+                    serde_json::Value::Bool(b) => b.to_string() == literal,
+                    _ => false,
+                }
+        })
+        .map(|(k, _)| k)
+        .collect();
+    match matches.as_slice() {
+        [one] => ParamError::new(format!("{}.{one}", e.name), e.reason),
+        _ => e,
+    }
+}
+
 /// The cases named by `ids` (all checked before anything runs), and their reference data.
 fn resolve(ids: &[String]) -> Res<Vec<(&'static dyn Reproduction, ReferenceData)>> {
     // Every id is checked, `all` or not: `run all bogus` is an error, not `run all`.
@@ -711,7 +759,9 @@ fn dispatch(cmd: Command) -> Res<()> {
             if let Some(p) = &json {
                 check_writable(p).map_err(|e| ParamError::new("--json", e.to_string()))?;
             }
-            let spec = SceneSpec::from_json(&read_text(&file)?).map_err(|e| format!("{}: {e}", file.display()))?;
+            let text = read_text(&file)?;
+            let spec =
+                SceneSpec::from_json(&text).map_err(|e| format!("{}: {}", file.display(), refine_path(&text, e)))?;
             spec.validate_run().map_err(|e| format!("{}: {e}", file.display()))?;
             if spec.body(&impactor).is_none() {
                 let names: Vec<&str> = spec.bodies.iter().map(|b| b.name.as_str()).collect();

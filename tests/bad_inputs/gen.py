@@ -671,6 +671,23 @@ def specials():
     scene_case("oblique.never.at_rest", put(O, ("bodies", 0, "velocity"), [0.0, 0.0]), 1, [NEVER],
                "the oblique disk at rest above the elastic wall never reaches it.")
 
+    # The options of Ch. 4-5's unstated choices: bad values name their path; good ones run.
+    for id, path, value, frags, why in [
+        ("options.surface_bogus", ("bodies", 1, "lattice", "surface"), "bogus", ["bodies[1].lattice", "surface"],
+         "an unknown wall surface (chain | hull)"),
+        ("options.roughness_draw_bogus", ("bodies", 0, "lattice", "roughness_draw"), "sometimes", ["bodies[0].lattice", "roughness_draw"],
+         "an unknown roughness draw (redraw | plain)"),
+        ("options.roughness_seed_negative", ("bodies", 0, "lattice", "roughness_seed"), -1, ["bodies[0].lattice", "roughness_seed"],
+         "a negative roughness seed"),
+        ("options.ends_number", ("interactions", 0, "ends"), 3, ["interactions[0]", "ends"],
+         "a number for the contact's ends rule (vertex | normal)"),
+    ]:
+        scene_case("oblique." + id, put(O, path, value), 1, frags, why + " is an error naming it.")
+    s = put(put(O, ("bodies", 1, "lattice", "surface"), "hull"), ("interactions", 0, "ends"), "normal")
+    s = put(put(s, ("bodies", 0, "lattice", "roughness_draw"), "plain"), ("bodies", 0, "lattice", "roughness_seed"), 7)
+    scene_case("oblique.valid.literal_options", s, 0, [],
+               "the oblique scene with the literal readings (hull wall, normal ends, plain roughness, own roughness seed) runs")
+
     # The cases of the original report (commit 4a68d27e), each with the behaviour expected.
     scene_case("report.a0_tiny", put(A, ("interactions", 0, "a0"), 1e-300), 1, ["starts inside the range"],
                "a0 = 1e-300 puts the disk inside the wall's range at t = 0: the velocity before the impact cannot be measured.")
