@@ -32,6 +32,7 @@ fn mean_se(v: &[f64]) -> (f64, f64) {
 fn variants() -> Vec<(&'static str, SurfaceReading)> {
     let lit = SurfaceReading::literal_ch4(500);
     let p = SurfaceReading::PRESENT;
+    let chain = SurfaceReading { wall_surface: RectSurface::Chain, ends: SpringEnds::Vertex, ..lit };
     vec![
         ("literal", lit),
         ("present", p),
@@ -44,8 +45,14 @@ fn variants() -> Vec<(&'static str, SurfaceReading)> {
         ("8 vertex ends", SurfaceReading { ends: SpringEnds::Vertex, ..lit }),
         // The wall's chain needs the vertex rule (with `normal` its short facets make the force
         // jump often enough to fail the energy check): the chain's effect, switched with it.
-        ("1+8 chain+vertex", SurfaceReading { wall_surface: RectSurface::Chain, ends: SpringEnds::Vertex, ..lit }),
+        ("1+8 chain+vertex", chain),
         ("present+hull wall", SurfaceReading { wall_surface: RectSurface::Hull, ..p }),
+        // With "1+8 chain+vertex", "3 redrawn rough" and "7 wall own unit": the 2³ factorial of
+        // the wall's surface, the roughness draw and the wall's unit.
+        ("1+3+8", SurfaceReading { roughness_draw: RoughnessDraw::Redraw, ..chain }),
+        ("1+7+8", SurfaceReading { wall_own_unit: true, ..chain }),
+        ("3+7", SurfaceReading { roughness_draw: RoughnessDraw::Redraw, wall_own_unit: true, ..lit }),
+        ("1+3+7+8", SurfaceReading { roughness_draw: RoughnessDraw::Redraw, wall_own_unit: true, ..chain }),
     ]
 }
 
