@@ -651,6 +651,8 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
             let cfg = RunConfig { fidelity: a.fidelity.get(), samples: a.samples, seed: a.seed };
             let cache = if a.no_cache { Cache::none() } else { Cache::at(&a.cache) };
+            // Temporaries of a killed earlier run are removed before this one writes.
+            cache.sweep_temporaries();
             let results = run_cases(&cases, &cfg, &cache, a.threads)?;
             let mut failures = Vec::new();
             let mut json = Vec::new();
@@ -697,6 +699,7 @@ fn dispatch(cmd: Command) -> Res<()> {
             let cases = resolve(&["all".into()])?;
             let cfg = RunConfig::new(fidelity.get());
             let cache = Cache::at(&cache);
+            cache.sweep_temporaries();
             // Quick report: a case whose full-fidelity runs are all in the cache (made with this
             // simulator) is reported at full fidelity; the summary's fidelity column says which.
             // Each plan is built once and handed to every consumer.

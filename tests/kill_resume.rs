@@ -1,6 +1,6 @@
 //! A `restitution run` killed with SIGKILL mid-way leaves no half-written file, and the rerun
 //! resumes: it takes every run file the killed process finished from the cache, unchanged,
-//! and computes only the rest.
+//! computes only the rest, and removes the killed process's temporary files.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -86,5 +86,10 @@ fn killed_run_leaves_whole_files_and_resumes() {
         assert_eq!(after.get(p), Some(bytes), "{} was rewritten", p.display());
     }
     assert_eq!(after.len() as u64, total, "one file per run after the rerun");
+    // The killed process's temporaries are swept by the rerun.
+    let mut left = BTreeMap::new();
+    files(&cache, &mut left);
+    let temporaries: Vec<&PathBuf> = left.keys().filter(|p| is_temporary(p)).collect();
+    assert!(temporaries.is_empty(), "temporaries left: {temporaries:?}");
     let _ = std::fs::remove_dir_all(&root);
 }

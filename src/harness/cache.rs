@@ -147,6 +147,36 @@ impl Cache {
         self.root.as_deref()
     }
 
+    /// Removes the temporary files that [`write_atomic`] left behind when a process writing
+    /// into this cache was killed (`.name.PID.tmp` whose PID no longer runs); returns how
+    /// many. A live process's temporaries are left alone, so two runs may share a cache.
+    pub fn sweep_temporaries(&self) -> usize {
+        fn walk(dir: &Path, removed: &mut usize) {
+            let Ok(entries) = std::fs::read_dir(dir) else { return };
+            for entry in entries.flatten() {
+                let p = entry.path();
+                if p.is_dir() {
+                    walk(&p, removed);
+                    continue;
+                }
+                let Some(name) = p.file_name().and_then(|n| n.to_str()) else { continue };
+                let Some(stem) = name.strip_prefix('.').and_then(|n| n.strip_suffix(".tmp")) else { continue };
+                let Some(pid) = stem.rsplit('.').next().and_then(|x| x.parse::<u32>().ok()) else { continue };
+                let alive = pid == std::process::id() || Path::new(&format!("/proc/{pid}")).exists();
+                if !alive && std::fs::remove_file(&p).is_ok() {
+                    *removed += 1;
+                }
+            }
+        }
+        let mut removed = 0;
+        if let Some(root) = &self.root {
+            if !self.read_only {
+                walk(root, &mut removed);
+            }
+        }
+        removed
+    }
+
     /// The key of a run.
     pub fn key(id: &str, cfg: &RunConfig, spec: &RunSpec) -> String {
         Self::key_with(super::SIM_HASH, id, cfg, spec)
@@ -293,6 +323,23 @@ mod tests {
         // FNV-1a 64 of "a" is af63dc4c8601ec8c; ours appends a NUL separator.
         assert_eq!(fnv_hex(&[]), "cbf29ce484222325");
         assert_ne!(fnv_hex(&[b"ab", b"c"]), fnv_hex(&[b"a", b"bc"]));
+    }
+
+    #[test]
+    fn sweep_removes_only_dead_processes_temporaries() {
+        let root = std::env::temp_dir().join(format!("restitution-sweep-{}", std::process::id()));
+        let dir = root.join("case").join("quick");
+        std::fs::create_dir_all(&dir).unwrap();
+        // 4 294 967 295 is above any PID Linux hands out (pid_max ≤ 2²²).
+        let dead = dir.join(".r1.json.4294967295.tmp");
+        let mine = dir.join(format!(".r2.json.{}.tmp", std::process::id()));
+        let run = dir.join("r3.json");
+        for p in [&dead, &mine, &run] {
+            std::fs::write(p, "{").unwrap();
+        }
+        assert_eq!(Cache::at(&root).sweep_temporaries(), 1);
+        assert!(!dead.exists() && mine.exists() && run.exists());
+        let _ = std::fs::remove_dir_all(&root);
     }
 
     #[test]
