@@ -800,31 +800,10 @@ fn dispatch(cmd: Command) -> Res<()> {
             shown?;
         }
         Command::Preset { preset } => {
-            let spec = match preset {
+            let (spec, flags) = match preset {
                 Preset::ModelA { v, theta, a0, radius_over_d0, integrator, dt } => {
                     positive("--v", v)?;
                     positive("--a0", a0)?;
-                    if !(radius_over_d0.is_finite() && radius_over_d0 >= 1.0) {
-                        return Err(ParamError::new(
-                            "--radius-over-d0",
-                            format!("must be finite and at least 1 (a smaller disk has no bond), got {radius_over_d0}"),
-                        )
-                        .into());
-                    }
-                    let points = restitution::scene::spec::triangular_disk_points(radius_over_d0);
-                    if points > restitution::scene::spec::MAX_POINTS {
-                        return Err(ParamError::new(
-                            "--radius-over-d0",
-                            format!(
-                                "{radius_over_d0} gives ≈ {points:.3e} points, more than the limit of {:.0e}",
-                                restitution::scene::spec::MAX_POINTS
-                            ),
-                        )
-                        .into());
-                    }
-                    if !theta.is_finite() {
-                        return Err(ParamError::new("--theta", format!("must be finite, got {theta}")).into());
-                    }
                     let m = Method::parse(&integrator).ok_or_else(|| {
                         ParamError::new(
                             "--integrator",
@@ -833,7 +812,12 @@ fn dispatch(cmd: Command) -> Res<()> {
                     })?;
                     let dt = dt.unwrap_or(presets::model_a_dt(radius_over_d0));
                     positive("--dt", dt)?;
-                    presets::model_a(v, theta, a0, radius_over_d0, m, dt)
+                    let flags = [
+                        ("bodies[0].lattice.radius_over_d0", "--radius-over-d0"),
+                        ("bodies[0].lattice", "--radius-over-d0"),
+                        ("bodies[0].lattice.theta", "--theta"),
+                    ];
+                    (presets::model_a(v, theta, a0, radius_over_d0, m, dt), flags.to_vec())
                 }
                 Preset::Oblique { gamma_deg, v_n, n_disk, n_wall, roughness, seed } => {
                     if !(0.0..90.0).contains(&gamma_deg) {
@@ -842,28 +826,29 @@ fn dispatch(cmd: Command) -> Res<()> {
                         );
                     }
                     positive("--v-n", v_n)?;
-                    if !(roughness.is_finite() && roughness >= 0.0) {
-                        return Err(ParamError::new(
-                            "--roughness",
-                            format!("must be non-negative and finite, got {roughness}"),
-                        )
-                        .into());
-                    }
-                    let max = restitution::scene::spec::MAX_POINTS;
-                    for (flag, n, min) in [("--n-disk", n_disk, 3), ("--n-wall", n_wall, 4)] {
-                        if n < min || n as f64 > max {
-                            return Err(
-                                ParamError::new(flag, format!("must be {min} to {max:.0e} points, got {n}")).into()
-                            );
-                        }
-                    }
-                    presets::oblique_ch4(gamma_deg.to_radians(), v_n, n_disk, n_wall, roughness, seed)
+                    let flags = [
+                        ("bodies[0].lattice.n", "--n-disk"),
+                        ("bodies[0].lattice", "--n-disk"),
+                        ("bodies[1].lattice.n", "--n-wall"),
+                        ("bodies[1].lattice", "--n-wall"),
+                        ("bodies[0].lattice.roughness", "--roughness"),
+                        ("bodies[1].lattice.roughness", "--roughness"),
+                    ];
+                    (presets::oblique_ch4(gamma_deg.to_radians(), v_n, n_disk, n_wall, roughness, seed), flags.to_vec())
                 }
             };
-            // What a preset prints, `scene` runs: the limits and a full build are checked here.
-            let rejected = |e: &dyn std::fmt::Display| format!("the preset's scene would be rejected: {e}");
-            spec.validate_run().map_err(|e| rejected(&e))?;
-            spec.build().map_err(|e| rejected(&e))?;
+            // What a preset prints, `scene` runs: the scene's own checks (limits, lattice fields)
+            // and a full build, with the scene fields that come from a flag named by the flag.
+            let named = |e: ParamError| match flags.iter().find(|(field, _)| *field == e.name) {
+                Some((_, flag)) => ParamError::new(*flag, e.reason),
+                None => ParamError::new(e.name.clone(), format!("{} (in the preset's scene)", e.reason)),
+            };
+            spec.validate_run().map_err(named)?;
+            match spec.build() {
+                Err(restitution::error::SimError::Param(e)) => return Err(named(e).into()),
+                Err(e) => return Err(format!("the preset's scene would be rejected: {e}").into()),
+                Ok(_) => {}
+            }
             emit(&format!("{}\n", serde_json::to_string_pretty(&spec)?))?;
         }
         Command::Theory(a) => theory_command(a)?,

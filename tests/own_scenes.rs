@@ -47,7 +47,8 @@ fn check_impact(scene: &SceneSpec, impactor: &str) -> Result<(), String> {
             if body == impactor {
                 // Bound of the wall's energy at t = 0: every point at the lowest height.
                 let h = b.position[1] - extent(&b.lattice) - y_wall;
-                let u = if a0 * h < WALL_CUTOFF { m_imp / b.point_mass * v0 * (-a0 * h).exp() } else { 0.0 };
+                // (A lattice without a known extent gives h = NaN, hence u = NaN: the exact check.)
+                let u = if a0 * h >= WALL_CUTOFF { 0.0 } else { m_imp / b.point_mass * v0 * (-a0 * h).exp() };
                 if !(u <= START_ENERGY_RATIO * 0.5 * (m_imp / 3.0) * v2) {
                     // The bound is loose (fig6_03 starts at a0 h = 24): the exact check.
                     let sim = scene.build().map_err(|e| e.to_string())?;

@@ -115,6 +115,13 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      of the scene JSON, so every job serialises as before (test reading_options). Checked by \
      `restitution verify-cache` over every case.",
     ),
+    (
+        "ec6df91435ceeebc",
+        "before the review of 2026-12-21: random_rect and random_rect_hull share random_rect_with \
+     (the same checks, point draws and roughening in the same order), and a non-finite final \
+     energy builds its BlowUp through Sim::blow. Checked by `restitution verify-cache` over \
+     every case.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

@@ -29,8 +29,8 @@ pub mod triangular;
 
 pub use mixed::{default_exterior_width, mixed_disk, Interior};
 pub use random::{
-    delaunay_lattice, random_band, random_disk, random_disk_with, random_rect, random_rect_hull, DiskOptions,
-    RectSurface, Sampling,
+    delaunay_lattice, random_band, random_disk, random_disk_with, random_rect, random_rect_hull, random_rect_with,
+    DiskOptions, RectSurface, Sampling,
 };
 pub use roughness::{roughen, Roughness, RoughnessDraw, RoughnessMode};
 pub use square::square_rect;

@@ -338,13 +338,25 @@ fn rect_points(
     }
     left.push(top[0]);
     right.push(top[kx]);
+    fill_uniform(&mut points, n, (width, height), (x0, y0), rng);
+    Ok(RectPoints { points, top, bottom, left, right })
+}
+
+/// Appends uniform random points of `[x0, x0 + width) × [y0, y0 + height)` until there are `n`.
+fn fill_uniform(
+    points: &mut Vec<[f64; 2]>,
+    n: usize,
+    (width, height): (f64, f64),
+    (x0, y0): (f64, f64),
+    rng: &mut impl rand::Rng,
+) {
+    let (x1, y1) = (x0 + width, y0 + height);
     while points.len() < n {
         let p = [x0 + width * open01(rng), y0 + height * open01(rng)];
         if p[0] < x1 && p[1] < y1 {
             points.push(p);
         }
     }
-    Ok(RectPoints { points, top, bottom, left, right })
 }
 
 /// Triangulates a [`RectPoints`], checks that every side is a chain of bonds, renumbers.
@@ -391,13 +403,28 @@ pub fn random_rect(
     roughness: Roughness,
     rng: &mut impl rand::Rng,
 ) -> Result<Lattice, LatticeError> {
+    random_rect_with(n, width, height, roughness, RectSurface::Chain, rng)
+}
+
+/// [`random_rect`] (`surface` = [`RectSurface::Chain`]) or [`random_rect_hull`]
+/// ([`RectSurface::Hull`]): the same checks, then the top chain's interior points roughened.
+pub fn random_rect_with(
+    n: usize,
+    width: f64,
+    height: f64,
+    roughness: Roughness,
+    surface: RectSurface,
+    rng: &mut impl rand::Rng,
+) -> Result<Lattice, LatticeError> {
     check_count(n, 4)?;
     check_length("width", width)?;
     check_length("height", height)?;
     roughness.validate()?;
     let s = (width * height / n as f64).sqrt();
-    let rp = rect_points(n, (width, height), (-0.5 * width, -height), rng)?;
-    let mut l = rect_lattice(rp, s)?;
+    let mut l = match surface {
+        RectSurface::Chain => rect_lattice(rect_points(n, (width, height), (-0.5 * width, -height), rng)?, s)?,
+        RectSurface::Hull => hull_rect_lattice(n, (width, height), s, rng)?,
+    };
     let surface = l.top[1..l.top.len() - 1].to_vec();
     roughen(&mut l, &surface, roughness, rng)?;
     l.spacing = l.mean_rest();
@@ -445,20 +472,20 @@ pub fn random_rect_hull(
     roughness: Roughness,
     rng: &mut impl rand::Rng,
 ) -> Result<Lattice, LatticeError> {
-    check_count(n, 4)?;
-    check_length("width", width)?;
-    check_length("height", height)?;
-    roughness.validate()?;
-    let s = (width * height / n as f64).sqrt();
+    random_rect_with(n, width, height, roughness, RectSurface::Hull, rng)
+}
+
+/// The unroughened lattice of [`random_rect_hull`] (its docs), spacing `s`.
+fn hull_rect_lattice(
+    n: usize,
+    (width, height): (f64, f64),
+    s: f64,
+    rng: &mut impl rand::Rng,
+) -> Result<Lattice, LatticeError> {
     let (x0, y0) = (-0.5 * width, -height);
-    let (x1, y1) = (x0 + width, 0.0);
+    let x1 = x0 + width;
     let mut points = Vec::with_capacity(n);
-    while points.len() < n {
-        let p = [x0 + width * open01(rng), y0 + height * open01(rng)];
-        if p[0] < x1 && p[1] < y1 {
-            points.push(p);
-        }
-    }
+    fill_uniform(&mut points, n, (width, height), (x0, y0), rng);
     let triangles = delaunay_triangles(&points)?;
     let mut l = from_triangles(points, triangles)?;
     l.spacing = s;
@@ -468,6 +495,7 @@ pub fn random_rect_hull(
     let at = |k: usize| l.points[b[k] as usize];
     let right = (0..m).max_by(|&i, &j| at(i)[0].total_cmp(&at(j)[0]).then(at(i)[1].total_cmp(&at(j)[1]))).unwrap_or(0);
     let left = (0..m).min_by(|&i, &j| at(i)[0].total_cmp(&at(j)[0]).then(at(j)[1].total_cmp(&at(i)[1]))).unwrap_or(0);
+    // Counter-clockwise from the rightmost vertex over the top to the leftmost, then reversed.
     let mut top = Vec::new();
     let mut k = right;
     loop {
@@ -490,9 +518,6 @@ pub fn random_rect_hull(
     l.right = strip(&|p| p[0] > x1 - s, 1);
     l.bottom = strip(&|p| p[1] < y0 + s, 0);
     l.top = top;
-    let surface = l.top[1..l.top.len() - 1].to_vec();
-    roughen(&mut l, &surface, roughness, rng)?;
-    l.spacing = l.mean_rest();
     Ok(l)
 }
 

@@ -492,7 +492,7 @@ pub fn elastic_wall_ch3(
 /// The readings of Ch. 4–5's unstated choices, applied to an oblique disk–wall scene
 /// ([`oblique_ch4`], [`oblique_ch5`]); `reproductions/shared/ch4.rs` ("Readings of the
 /// text") quotes the text for each field. [`SurfaceReading::PRESENT`] is what every case
-/// ran before the readings were written down; [`SurfaceReading::LITERAL_CH4`] is Ch. 4's
+/// ran before the readings were written down; [`SurfaceReading::literal_ch4`] is Ch. 4's
 /// words read literally.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfaceReading {

@@ -3,7 +3,7 @@
 
 use super::sim::Sim;
 use super::spec::StopRule;
-use crate::error::{BlowUp, Fault, ParamError, SimError};
+use crate::error::{Fault, ParamError, SimError};
 use crate::measure::{self, BodyKinematics, Collision, ContactTiming};
 use serde::{Deserialize, Serialize};
 
@@ -203,13 +203,7 @@ pub fn run_impact_observed(
     let energy_end = if sim.checks.energy_every > 0 { sim.check_energy()? } else { sim.energy()? };
     if !energy_end.is_finite() {
         // With the energy checks off (dashpot scenes), a state whose energy overflowed is still a blow-up.
-        return Err(BlowUp {
-            fault: Fault::NonFinite { what: "energy", point: 0 },
-            step: sim.step,
-            t: sim.state.t,
-            dt: sim.dt,
-        }
-        .into());
+        return Err(sim.blow(Fault::NonFinite { what: "energy", point: 0 }).into());
     }
     let rel_end = sim.relative_energy_error(energy_end, e0);
     sim.max_energy_error = sim.max_energy_error.max(rel_end);

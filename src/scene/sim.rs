@@ -127,7 +127,8 @@ impl Sim {
         self.bodies.iter().find(|b| b.name == name)
     }
 
-    fn blow(&self, fault: Fault) -> BlowUp {
+    /// `fault`, at this step and time: the typed error a failed check returns.
+    pub fn blow(&self, fault: Fault) -> BlowUp {
         BlowUp { fault, step: self.step, t: self.state.t, dt: self.dt }
     }
 

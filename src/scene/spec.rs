@@ -768,10 +768,7 @@ pub fn build_lattice(spec: &LatticeSpec, rng: &mut impl rand::Rng) -> Result<Lat
         LatticeSpec::RandomBand { n, length, width } => lattice::random_band(n, length, width, rng),
         LatticeSpec::RandomRect { n, width, height, roughness, roughness_draw, surface } => {
             let r = Roughness::isotropic(roughness).with_draw(roughness_draw);
-            match surface {
-                RectSurface::Chain => lattice::random_rect(n, width, height, r, rng),
-                RectSurface::Hull => lattice::random_rect_hull(n, width, height, r, rng),
-            }
+            lattice::random_rect_with(n, width, height, r, surface, rng)
         }
     }
 }
