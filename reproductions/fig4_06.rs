@@ -488,11 +488,12 @@ impl Reproduction for Case {
             .collect();
         if let Some(p) = Point::reduce(0.0, &far) {
             out.values.insert("beta0_plateau".into(), p.mean);
+            // No se here: the impacts of one lattice sample are correlated across angles, and the
+            // verdict's bootstrap over the samples gives the se (≈ 2× the impacts' at full).
             out.notes.push(format!(
-                "beta0_plateau: mean β at cot γ ≥ {} = {:.3} ± {:.3} (se of the impacts, {} impacts)",
+                "beta0_plateau: mean β at cot γ ≥ {} = {:.3} over {} impacts (se: the verdict table's bootstrap over the samples)",
                 ch4::E_RANGE.0,
                 p.mean,
-                p.se.unwrap_or(f64::NAN),
                 p.n
             ));
         }
