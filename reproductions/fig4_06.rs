@@ -123,8 +123,6 @@ const SMALL_POINTS: usize = 400;
 /// Angles of the plateau mean of β (cot γ = 5, 3.33, 2: past the dissertation's crossover
 /// cot γ0 = 1.6 of Eq 4.3 with β0 = 0.56, μ0 = 0.18, e = 0.8, k = 3).
 const PLATEAU_TANS: [f64; 3] = [0.2, 0.3, 0.5];
-/// Angles of the sliding-branch slope fit (cot γ = 2, 1, 0.5, 0.25: "0 ≤ cot γ ≤ 2", Ch. 4.4).
-const SLOPE_TANS: [f64; 4] = [0.5, 1.0, 2.0, 4.0];
 
 struct Variant {
     prefix: &'static str,
@@ -139,7 +137,7 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
             v("smooth", vec![0.3, 0.5, 2.0], 4),
             v("tri0", vec![0.3, 0.5, 2.0], 2),
             v("tri30", vec![0.3, 0.5, 2.0], 2),
-            v("d0215", SLOPE_TANS.to_vec(), 3),
+            v("d0215", ch4::SLOPE_TANS.to_vec(), 3),
             v("sq01", PLATEAU_TANS.to_vec(), 2),
             v("sq03", PLATEAU_TANS.to_vec(), 2),
         ],
@@ -200,27 +198,6 @@ fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::Scene
         }
         _ => unreachable!("unknown variant {prefix}"),
     }
-}
-
-/// Weighted least squares through the origin of Eq A.10, β + 1 = μ0 (1 + e) k cot γ, over
-/// the points of `s` at the cot γ of [`SLOPE_TANS`]: (μ0, stderr).
-fn slope_mu0(s: &Series, e: f64, k: f64) -> Option<(f64, f64)> {
-    let pts: Vec<&Point> =
-        s.points.iter().filter(|p| SLOPE_TANS.iter().any(|t| (p.x * t - 1.0).abs() < 1e-9)).collect();
-    let w = |p: &Point| p.se.filter(|s| *s > 0.0).map(|s| 1.0 / (s * s));
-    let ws: Option<Vec<f64>> = pts.iter().map(|p| w(p)).collect();
-    let ws = ws?;
-    if pts.len() < 2 {
-        return None;
-    }
-    let x: Vec<f64> = pts.iter().map(|p| (1.0 + e) * k * p.x).collect();
-    let y: Vec<f64> = pts.iter().map(|p| p.mean + 1.0).collect();
-    let sxx: f64 = ws.iter().zip(&x).map(|(w, x)| w * x * x).sum();
-    let sxy: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * x * y).sum();
-    let mu = sxy / sxx;
-    let chi2: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * (y - mu * x).powi(2)).sum();
-    let birge = (chi2 / (pts.len() - 1) as f64).sqrt().max(1.0);
-    Some((mu, birge / sxx.sqrt()))
 }
 
 fn single(name: &str, quantity: &str, x: f64, y: f64) -> Series {
@@ -320,8 +297,8 @@ impl Reproduction for Case {
         }
         // μ0 from the sliding-branch slope (Ch. 4.4), main and δ = 2.15e-2 R.
         let d0215 = beta("d0215", "beta d=0.0215");
-        let slope = slope_mu0(&main, e, k);
-        let slope_small = slope_mu0(&d0215, e, k);
+        let slope = ch4::slope_mu0(&main, e, k);
+        let slope_small = ch4::slope_mu0(&d0215, e, k);
         if let Some((m, s)) = slope {
             out.values.insert("mu0_slope".into(), m);
             out.values.insert("mu0_slope_se".into(), s);
@@ -421,7 +398,7 @@ impl Reproduction for Case {
                             f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
                         ));
                     }
-                    if let Some((m, s)) = slope_mu0(&large, w.e, w.k) {
+                    if let Some((m, s)) = ch4::slope_mu0(&large, w.e, w.k) {
                         out.values.insert("mu0_slope_n6400".into(), m);
                         out.notes.push(format!("Sliding-branch slope at 6400 points: μ0 = {m:.4} ± {s:.4}."));
                     }

@@ -27,6 +27,8 @@ pub mod fig5_07;
 pub mod fig6_01;
 pub mod fig6_02;
 pub mod fig6_03;
+pub mod sens_ch4;
+pub mod sens_ch5;
 mod shared;
 /// Every measured economy (`shared/economies.rs`), for REPORT.md.
 pub use shared::economies::ECONOMIES;
@@ -38,7 +40,7 @@ pub mod wp_resolution;
 
 use crate::harness::{normalize_id, HarnessError, Reproduction};
 
-/// Every case: the figures in figure order, then the studies of speed and accuracy.
+/// Every case: the figures in figure order, the sensitivity studies, then the studies of speed and accuracy.
 pub fn all() -> Vec<&'static dyn Reproduction> {
     vec![
         &fig2_02::Case,
@@ -63,6 +65,8 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig6_01::Case,
         &fig6_02::Case,
         &fig6_03::Case,
+        &sens_ch4::Case,
+        &sens_ch5::Case,
         &stability_dt::Case,
         &wp_model_a::Case,
         &wp_model_b::Case,

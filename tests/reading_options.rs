@@ -152,3 +152,24 @@ fn spring_ends_normal_pushes_along_the_spring_normal() {
     assert!(n[0] == 0.0 && n[1] > 0.0, "{n:?}");
     assert!((n[1] - v[0].hypot(v[1])).abs() < 1e-9 * n[1], "same magnitude: {n:?} {v:?}");
 }
+
+/// Ch. 5's literal reading reaches its scene before the start height is measured: the scene
+/// builds, starts clear of the wall, and its lattices are the reading's (hull wall, no ring); with
+/// no reading the preset is the one every committed Ch. 5 run used.
+#[test]
+fn ch5_literal_reading_measures_its_own_start_height() {
+    let lit = presets::SurfaceReading::literal_ch5();
+    let base = presets::oblique_ch5(1.0f64.atan(), 0.1, 200, 1000, 0.01, 0.03, 7);
+    assert_eq!(presets::oblique_ch5_read(1.0f64.atan(), 0.1, 200, 1000, 0.01, 0.03, 7, None), base);
+    let spec = presets::oblique_ch5_read(1.0f64.atan(), 0.1, 200, 1000, 0.01, 0.03, 7, Some(&lit));
+    let LatticeSpec::RandomRect { surface, .. } = &spec.bodies[1].lattice else { panic!("wall") };
+    assert_eq!(*surface, RectSurface::Hull);
+    assert!(spec.bodies[0].position[1] != base.bodies[0].position[1], "the lift is the literal lattices'");
+    let sim = spec.build().expect("builds");
+    let p = sim.state.split();
+    let (disk, wall) = (sim.body("disk").unwrap(), sim.body("wall").unwrap());
+    let low = disk.range.clone().map(|i| p.y[i]).fold(f64::INFINITY, f64::min);
+    let high = wall.top.iter().map(|&i| p.y[i as usize]).fold(f64::NEG_INFINITY, f64::max);
+    // The preset's margin: the disk's mean spacing + 0.005 R above the wall's highest top point.
+    assert!(low - high > 0.005 && low - high < 0.3, "gap {}", low - high);
+}

@@ -45,6 +45,8 @@ cases!(
     fig6_01,
     fig6_02,
     fig6_03,
+    sens_ch4,
+    sens_ch5,
     stability_dt,
     wp_model_a,
     wp_model_b,

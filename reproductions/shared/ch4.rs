@@ -314,3 +314,27 @@ pub fn walton_fit(runs: &[RunResult], prefix: &str, beta: &Series) -> Result<Wal
         .map_err(|err| err.to_string());
     Ok(WaltonFit { e, k, inertia: i, fit })
 }
+
+/// Angles of the sliding-branch slope fit (cot γ = 2, 1, 0.5, 0.25: "0 ≤ cot γ ≤ 2", Ch. 4.4).
+pub const SLOPE_TANS: [f64; 4] = [0.5, 1.0, 2.0, 4.0];
+
+/// Weighted least squares through the origin of Eq A.10, β + 1 = μ0 (1 + e) k cot γ, over
+/// the points of `s` at the cot γ of [`SLOPE_TANS`]: (μ0, stderr).
+pub fn slope_mu0(s: &Series, e: f64, k: f64) -> Option<(f64, f64)> {
+    let pts: Vec<&Point> =
+        s.points.iter().filter(|p| SLOPE_TANS.iter().any(|t| (p.x * t - 1.0).abs() < 1e-9)).collect();
+    let w = |p: &Point| p.se.filter(|s| *s > 0.0).map(|s| 1.0 / (s * s));
+    let ws: Option<Vec<f64>> = pts.iter().map(|p| w(p)).collect();
+    let ws = ws?;
+    if pts.len() < 2 {
+        return None;
+    }
+    let x: Vec<f64> = pts.iter().map(|p| (1.0 + e) * k * p.x).collect();
+    let y: Vec<f64> = pts.iter().map(|p| p.mean + 1.0).collect();
+    let sxx: f64 = ws.iter().zip(&x).map(|(w, x)| w * x * x).sum();
+    let sxy: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * x * y).sum();
+    let mu = sxy / sxx;
+    let chi2: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * (y - mu * x).powi(2)).sum();
+    let birge = (chi2 / (pts.len() - 1) as f64).sqrt().max(1.0);
+    Some((mu, birge / sxx.sqrt()))
+}

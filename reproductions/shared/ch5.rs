@@ -71,9 +71,17 @@ pub const METHOD: Method = Method::VelocityVerlet;
 pub const FULL_PSI1: [f64; 12] = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0];
 
 /// The Ch. 5.1 scene at Ψ₁ = tan γ with `points` (disk, wall) on a wall `wall` (k_a^(w)/k_a^(d)),
-/// integrated with [`METHOD`].
-pub fn scene(psi1: f64, speed: f64, points: (usize, usize), wall: f64, seed: u64) -> crate::scene::spec::SceneSpec {
-    let mut scene = presets::oblique_ch5(psi1.atan(), speed, points.0, points.1, wall, ROUGHNESS, seed);
+/// integrated with [`METHOD`], under the surface reading `surface` (`presets::oblique_ch5_read`;
+/// `None`: the readings every case ran before 2026-12-21).
+pub fn scene_read(
+    psi1: f64,
+    speed: f64,
+    points: (usize, usize),
+    wall: f64,
+    seed: u64,
+    surface: Option<&presets::SurfaceReading>,
+) -> crate::scene::spec::SceneSpec {
+    let mut scene = presets::oblique_ch5_read(psi1.atan(), speed, points.0, points.1, wall, ROUGHNESS, seed, surface);
     scene.integrator = METHOD;
     scene
 }
@@ -119,7 +127,20 @@ pub fn scene_in(
     wall: f64,
     seed: u64,
 ) -> crate::scene::spec::SceneSpec {
-    let s = scene(psi1, speed, points, wall, seed);
+    scene_in_read(reading, psi1, speed, points, wall, seed, None)
+}
+
+/// [`scene_in`] under the surface reading `surface` ([`scene_read`]).
+pub fn scene_in_read(
+    reading: Reading,
+    psi1: f64,
+    speed: f64,
+    points: (usize, usize),
+    wall: f64,
+    seed: u64,
+    surface: Option<&presets::SurfaceReading>,
+) -> crate::scene::spec::SceneSpec {
+    let s = scene_read(psi1, speed, points, wall, seed, surface);
     match reading {
         Reading::BondLength => s,
         Reading::Stiff => {

@@ -291,6 +291,57 @@ pub struct Outcome {
     /// the central 95 % of the bootstrap distribution, not value ± 2 se.
     #[serde(default)]
     pub discrete: std::collections::BTreeSet<String>,
+    /// Bar charts of effects (tornado charts), drawn and tabulated by the report; each bar's
+    /// `se` is filled by the harness's bootstrap over the case's unit ([`bootstrap`]).
+    #[serde(default)]
+    pub bars: Vec<BarChart>,
+}
+
+/// A chart of labelled effects with standard errors: a tornado chart, the bars sorted by size.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BarChart {
+    /// Short name: the figure is `figures/<case>_<name>.svg`.
+    pub name: String,
+    /// What the bars measure, with unit (the axis label).
+    pub quantity: String,
+    /// The bars, in the case's order.
+    pub bars: Vec<Bar>,
+    /// Reference values drawn as vertical lines (the gap to the dissertation's value), by label.
+    #[serde(default)]
+    pub marks: Vec<(String, f64)>,
+}
+
+/// One bar of a [`BarChart`].
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Bar {
+    /// What was changed.
+    pub label: String,
+    /// The effect.
+    pub value: f64,
+    /// Its standard error (the bootstrap's, filled by the harness), if known.
+    #[serde(default)]
+    pub se: Option<f64>,
+}
+
+impl Outcome {
+    /// Fills each bar's `se` with the sd of that bar over the bootstrap replicates `reps`
+    /// (the same chart and label, finite values; at least [`verdict::MIN_REPLICATES`] of them).
+    pub fn bars_se_from(&mut self, reps: &[Option<Outcome>]) {
+        for chart in &mut self.bars {
+            for bar in &mut chart.bars {
+                let v: Vec<f64> = reps
+                    .iter()
+                    .flatten()
+                    .filter_map(|o| o.bars.iter().find(|c| c.name == chart.name))
+                    .filter_map(|c| c.bars.iter().find(|b| b.label == bar.label).map(|b| b.value))
+                    .filter(|v| v.is_finite())
+                    .collect();
+                if v.len() >= verdict::MIN_REPLICATES {
+                    bar.se = bootstrap::sd(&v);
+                }
+            }
+        }
+    }
 }
 
 /// How the report draws a case.
@@ -718,6 +769,7 @@ pub fn execute_plan(
         }
         _ => Vec::new(),
     };
+    outcome.bars_se_from(&replicates);
     if let Some(why) = resampler.as_ref().and_then(|r| r.ambiguous()) {
         outcome.notes.push(format!(
             "No bootstrap: {why} share every coordinate but `{}`, so the samples cannot be told apart; \

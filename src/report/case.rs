@@ -276,6 +276,62 @@ pub(crate) struct Outputs<'a> {
     pub curves: bool,
     /// The notes file, when REPORT.md shows only some of the notes.
     pub notes_file: Option<&'a str>,
+    /// `figures/<id>_<chart>.svg` of each bar chart drawn, by chart name.
+    pub bar_figures: &'a [String],
+}
+
+/// The case's bar charts as one table (a row per label, in the first chart's order; a column
+/// per chart, `value ± se`), each chart's marks as rows below, and the drawn charts.
+pub(crate) fn bar_tables(r: &CaseResult, figures: &[String]) -> String {
+    let charts = &r.outcome.bars;
+    if charts.is_empty() {
+        return String::new();
+    }
+    let mut w = String::new();
+    let mut labels: Vec<&str> = Vec::new();
+    for c in charts {
+        for b in &c.bars {
+            if !labels.contains(&b.label.as_str()) {
+                labels.push(&b.label);
+            }
+        }
+    }
+    let head: Vec<String> = charts.iter().map(|c| cell(&c.quantity)).collect();
+    let _ = writeln!(w, "**Effects** (± the bootstrap's se over the samples):\n");
+    let _ = writeln!(w, "| change | {} |\n|---|{}", head.join(" | "), "---|".repeat(charts.len()));
+    let value = |c: &crate::harness::BarChart, label: &str| -> String {
+        match c.bars.iter().find(|b| b.label == label) {
+            Some(b) if b.value.is_finite() => match b.se.filter(|s| s.is_finite() && *s > 0.0) {
+                Some(se) => plus_minus(b.value, se).0,
+                None => fmt_num(Some(b.value)),
+            },
+            _ => "−".into(),
+        }
+    };
+    for l in &labels {
+        let cells: Vec<String> = charts.iter().map(|c| value(c, l)).collect();
+        let _ = writeln!(w, "| {} | {} |", cell(l), cells.join(" | "));
+    }
+    let mut marks: Vec<&str> = Vec::new();
+    for c in charts {
+        for (m, _) in &c.marks {
+            if !marks.contains(&m.as_str()) {
+                marks.push(m);
+            }
+        }
+    }
+    for m in marks {
+        let cells: Vec<String> = charts
+            .iter()
+            .map(|c| c.marks.iter().find(|(l, _)| l == m).map_or("−".into(), |(_, v)| fmt_num(Some(*v))))
+            .collect();
+        let _ = writeln!(w, "| *{}* | {} |", cell(m), cells.join(" | "));
+    }
+    let _ = writeln!(w);
+    for f in figures {
+        let _ = writeln!(w, "![{f}](figures/{f})\n");
+    }
+    w
 }
 
 /// The verdict table's header.
@@ -605,6 +661,7 @@ pub(crate) fn section(
     if out.figure {
         let _ = writeln!(w, "![{id}](figures/{id}.svg)\n");
     }
+    w.push_str(&bar_tables(r, out.bar_figures));
     let mut files = Vec::new();
     if out.data {
         files.push(format!("[points](figures/{id}.csv)"));

@@ -334,7 +334,16 @@ pub fn write(
         if let Some(f) = &notes_file {
             write_atomic(&dir.join(f), &case::notes_file(&r.id, case.title(), command, &r.outcome.notes))?;
         }
-        let outputs = case::Outputs { figure, data, curves, notes_file: notes_file.as_deref() };
+        let mut bar_figures = Vec::new();
+        for chart in &r.outcome.bars {
+            let f = format!("{}_{}.svg", r.id, chart.name);
+            if plot::draw_bars(&figs.join(&f), &format!("{} ({})", chart.quantity, r.fidelity), chart)? {
+                figures += 1;
+                bar_figures.push(f);
+            }
+        }
+        let outputs =
+            case::Outputs { figure, data, curves, notes_file: notes_file.as_deref(), bar_figures: &bar_figures };
         case::section(w, *case, refdata, r, &outputs, &recurring);
     }
     if !budget.quick.is_empty() {

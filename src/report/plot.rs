@@ -4,7 +4,7 @@
 //! positions (the `dots` of a [`crate::harness::Curve`]). The legend sits in its own panel to
 //! the right of the data area, so it never covers data.
 
-use crate::harness::{HarnessError, Outcome, Series};
+use crate::harness::{Bar, BarChart, HarnessError, Outcome, Series};
 use plotters::coord::combinators::{BindKeyPoints, IntoLogRange};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
@@ -372,6 +372,106 @@ where
     Ok(())
 }
 
+/// The bars of `chart` in drawing order: sorted by |value|, largest at the top (a tornado
+/// chart), non-finite values left out.
+fn tornado_order(chart: &BarChart) -> Vec<&Bar> {
+    let mut bars: Vec<&Bar> = chart.bars.iter().filter(|b| b.value.is_finite()).collect();
+    bars.sort_by(|a, b| a.value.abs().total_cmp(&b.value.abs()));
+    bars
+}
+
+/// Draws `chart` as a tornado chart into the SVG file `path`: one horizontal bar per effect,
+/// sorted by size (largest at the top), with ± 2 se whiskers (the verdict's interval) and the
+/// chart's marks as dashed vertical lines; `false` if there is nothing to draw.
+pub fn draw_bars(path: &Path, title: &str, chart: &BarChart) -> Result<bool, HarnessError> {
+    let bars = tornado_order(chart);
+    if bars.is_empty() {
+        return Ok(false);
+    }
+    let io = |e: String| HarnessError::Io { path: path.into(), reason: e };
+    let span = |b: &Bar| {
+        let w = 2.0 * b.se.filter(|s| s.is_finite()).unwrap_or(0.0);
+        (b.value - w, b.value + w)
+    };
+    let (mut lo, mut hi) = bars.iter().map(|b| span(b)).fold((0.0f64, 0.0f64), |(a, c), (l, h)| (a.min(l), c.max(h)));
+    for (_, m) in &chart.marks {
+        if m.is_finite() {
+            (lo, hi) = (lo.min(*m), hi.max(*m));
+        }
+    }
+    let pad = 0.06 * (hi - lo).max(1e-12);
+    let widest = bars.iter().map(|b| b.label.chars().count()).max().unwrap_or(0);
+    let label_w = (widest as f64 * 7.5).ceil() as u32 + 16;
+    let size = (720 + label_w, 90 + 26 * bars.len() as u32 + 20 * chart.marks.len() as u32);
+    let mut svg = String::new();
+    let res = (|| -> Result<(), String> {
+        let e = |x: &dyn std::fmt::Debug| format!("{x:?}");
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|x| e(&x))?;
+        let n = bars.len() as f64;
+        let mut c = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 17))
+            .margin(12)
+            .x_label_area_size(44 + 20 * chart.marks.len() as u32)
+            .y_label_area_size(label_w)
+            .build_cartesian_2d((lo - pad)..(hi + pad), -0.5..(n - 0.5))
+            .map_err(|x| e(&x))?;
+        let labels: Vec<String> = bars.iter().map(|b| b.label.clone()).collect();
+        c.configure_mesh()
+            .x_desc(format!("{} (bars ± 2 se)", chart.quantity))
+            .x_label_formatter(&|v| tick(*v))
+            .y_labels(bars.len())
+            .y_label_formatter(&|v| {
+                let k = v.round();
+                if (v - k).abs() < 1e-6 && k >= 0.0 {
+                    labels.get(k as usize).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .disable_y_mesh()
+            .label_style(("sans-serif", 13))
+            .axis_desc_style(("sans-serif", 15))
+            .bold_line_style(BLACK.mix(0.08))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(|x| e(&x))?;
+        c.draw_series(std::iter::once(PathElement::new(vec![(0.0, -0.5), (0.0, n - 0.5)], BLACK.stroke_width(1))))
+            .map_err(|x| e(&x))?;
+        for (k, b) in bars.iter().enumerate() {
+            let y = k as f64;
+            let colour = if b.value >= 0.0 { COLOURS[0] } else { COLOURS[1] };
+            c.draw_series(std::iter::once(Rectangle::new(
+                [(0.0f64.min(b.value), y - 0.32), (0.0f64.max(b.value), y + 0.32)],
+                colour.mix(0.7).filled(),
+            )))
+            .map_err(|x| e(&x))?;
+            let (l, h) = span(b);
+            if h > l {
+                let st = BLACK.stroke_width(1);
+                for seg in
+                    [vec![(l, y), (h, y)], vec![(l, y - 0.15), (l, y + 0.15)], vec![(h, y - 0.15), (h, y + 0.15)]]
+                {
+                    c.draw_series(std::iter::once(PathElement::new(seg, st))).map_err(|x| e(&x))?;
+                }
+            }
+        }
+        for (k, (label, m)) in chart.marks.iter().enumerate().filter(|(_, (_, m))| m.is_finite()) {
+            let colour = COLOURS[2 + k % (COLOURS.len() - 2)];
+            let dash: Vec<(f64, f64)> = vec![(*m, -0.5), (*m, n - 0.5)];
+            c.draw_series(DashedLineSeries::new(dash, 6, 4, colour.stroke_width(2))).map_err(|x| e(&x))?;
+            let style = TextStyle::from(("sans-serif", 13).into_font()).color(&colour);
+            let at = (label_w as i32 + 20, size.1 as i32 - 14 - 20 * (chart.marks.len() - 1 - k) as i32);
+            root.draw(&Text::new(format!("- - {label}: {}", tick(*m)), at, style)).map_err(|x| e(&x))?;
+        }
+        root.present().map_err(|x| e(&x))?;
+        Ok(())
+    })();
+    res.map_err(io)?;
+    crate::harness::cache::write_atomic(path, &svg)?;
+    Ok(true)
+}
+
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[LegendEntry],
@@ -462,5 +562,31 @@ mod tests {
             x.parse::<f64>().unwrap()
         };
         assert!(x_of("e rough") > 720.0 && x_of("theory") > 720.0);
+    }
+
+    #[test]
+    fn a_tornado_chart_puts_the_largest_effect_on_top_with_its_whiskers() {
+        use crate::harness::{Bar, BarChart};
+        let bar = |label: &str, value: f64| Bar { label: label.into(), value, se: Some(0.05) };
+        let chart = BarChart {
+            name: "x".into(),
+            quantity: "Δ β".into(),
+            bars: vec![bar("small", 0.1), bar("large", -0.8), bar("none", f64::NAN), bar("middle", 0.4)],
+            marks: vec![("gap".into(), 0.9)],
+        };
+        let order: Vec<&str> = tornado_order(&chart).iter().map(|b| b.label.as_str()).collect();
+        // Drawn bottom to top: the largest |value| last, so at the top; a NaN is left out.
+        assert_eq!(order, ["small", "middle", "large"]);
+        let dir = std::env::temp_dir().join(format!("restitution-bars-{}", std::process::id()));
+        let path = dir.join("b.svg");
+        assert!(draw_bars(&path, "t", &chart).unwrap());
+        let svg = std::fs::read_to_string(&path).unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        for label in ["small", "middle", "large", "gap: 0.9"] {
+            assert!(svg.contains(label), "{label} in the chart");
+        }
+        assert!(svg.matches("<rect").count() >= 4, "three bars and the background");
+        let empty = BarChart { name: "y".into(), quantity: "q".into(), bars: vec![bar("n", f64::NAN)], marks: vec![] };
+        assert!(!draw_bars(&dir.join("e.svg"), "t", &empty).unwrap(), "nothing to draw");
     }
 }

@@ -129,6 +129,23 @@ pub fn oblique_ch5(
     roughness: f64,
     seed: u64,
 ) -> SceneSpec {
+    oblique_ch5_read(gamma, speed, n_disk, n_wall, wall_ka_ratio, roughness, seed, None)
+}
+
+/// [`oblique_ch5`] under the surface reading `reading` (applied with sample seed `seed` before the
+/// start height is measured, so the lift is that of the lattices the reading builds); `None` is
+/// [`oblique_ch5`] itself.
+#[allow(clippy::too_many_arguments)]
+pub fn oblique_ch5_read(
+    gamma: f64,
+    speed: f64,
+    n_disk: usize,
+    n_wall: usize,
+    wall_ka_ratio: f64,
+    roughness: f64,
+    seed: u64,
+    reading: Option<&SurfaceReading>,
+) -> SceneSpec {
     let (v_t, v_n) = (speed * gamma.sin(), speed * gamma.cos());
     let law = |ka: f64| SpringLaw { ka, kb: 1e-3 * ka, eta: 0.0 };
     let margin = 0.005;
@@ -140,6 +157,9 @@ pub fn oblique_ch5(
         vec![Side::Left, Side::Right, Side::Bottom],
         seed,
     );
+    if let Some(r) = reading {
+        r.apply(&mut spec, seed);
+    }
     spec.bodies[0].position = [0.0, provisional_lift];
     spec.bodies[0].velocity = [v_t, -v_n];
     // The gap between the disk's lowest point and the wall's highest top point, from the built
@@ -152,6 +172,7 @@ pub fn oblique_ch5(
         roughness_bits: roughness.to_bits(),
         seed,
         lift_bits: provisional_lift.to_bits(),
+        reading: reading.map_or(0, |r| crate::harness::bootstrap::seed_of(&format!("{r:?}"))),
     };
     let (lift, gap) = match lattice_extent(key, || {
         spec.build().ok().map(|sim| {
@@ -187,6 +208,8 @@ struct LatticeKey {
     roughness_bits: u64,
     seed: u64,
     lift_bits: u64,
+    /// FNV-1a of the surface reading's `Debug` text, 0 for none.
+    reading: u64,
 }
 
 /// `measure()` for `key`, computed once per process: (highest wall point − lowest disk point
@@ -542,6 +565,13 @@ impl SurfaceReading {
             wall_own_unit: false,
             ends: crate::forces::SpringEnds::Normal,
         }
+    }
+
+    /// Ch. 5's words read literally (`reproductions/shared/ch5.rs`, "Readings of the text"): as
+    /// [`SurfaceReading::literal_ch4`] but uniform sampling ("with the same density") and every
+    /// lattice redrawn per sample ("100 samples in random numbers").
+    pub const fn literal_ch5() -> SurfaceReading {
+        SurfaceReading { sampling: Sampling::Uniform, fixed_lattice: None, ..SurfaceReading::literal_ch4(0) }
     }
 
     /// Applies the reading to an oblique scene whose body 0 is the random disk and body 1 the

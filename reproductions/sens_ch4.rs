@@ -1,0 +1,474 @@
+//! # Sensitivity of Ch. 4's e, β0 and μ0 to the choices the text leaves open
+//!
+//! **Claim.** Under the reading of Ch. 4 its words support (`shared::ch4`, "Readings of the
+//! text", written before these runs), the rough random disk on the random wall gives Ch. 4.3's
+//! "e = 0.8 which is the approximate mean value of e in the range 2.5 ≤ cot γ ≤ 6", "β0 is
+//! 0.56 and μ0 is 0.18". The study measures how far each unstated choice moves e, β0 and μ0
+//! from that reading, so that the gap between our Figs 4.5–4.7 and the text is attributed to
+//! named choices, with standard errors.
+//!
+//! **Cells.** Each cell is a [`SurfaceReading`] applied to the Ch. 4 scene of `shared::ch4`
+//! (1600 + 1600 points, v_n = 0.1 c, δ = 0.03 R, velocity Verlet at 10⁻³ R/c). The literal
+//! reading `lit` (`SurfaceReading::literal_ch4`); each choice switched alone to the value the
+//! earlier runs used: `wall_chain` (1: the populated chain wall, keeping the literal
+//! `normal` ends), `uniform` (4), `redrawn` (6: both lattices redrawn per sample), `vertex`
+//! (8); and the full two-level factorial 2⁴ of four factors, `f` followed by the factors
+//! switched on (`fA` … `fABCD`; no factor is `lit`):
+//! - **A** the chain wall *with* vertex ends (choices 1 + 8 together: on the chain wall the
+//!   literal `normal` ends fail the energy check in 32 of 80 probe impacts, so the chain is
+//!   only measurable with them);
+//! - **B** the disk's boundary ring and sliver filter (2);
+//! - **C** redrawn folding roughness draws (3);
+//! - **D** the wall's spring constants in its own bond length (7).
+//!
+//! The four were chosen before this case ran, from the paired probe of commit ba1805b6
+//! (`cargo run --release --example ch4_readings -- 16 4 0.1,0.2,0.3,1,2`, 16 samples): A, C
+//! and D are the three that moved a quantity by more than two se (A: sliding-branch β
+//! +0.81 ± 0.06; C: β on cot γ ≥ 2.5 −0.63 ± 0.39 and on the chain wall −0.26 in the sliding
+//! branch; D: e +0.116 ± 0.048), and B has the largest remaining effect on β at cot γ ≥ 2.5
+//! (−0.36 ± 0.34; uniform sampling −0.12, all redrawn −0.08, vertex ends 0.000). Choice 5
+//! (the end of a run) is the same in every reading; choice 9 (the estimator) is a column, not a
+//! cell. `present` switches 1, 2, 3, 4, 6 and 8 together (every cell of Figs 4.5–4.7's
+//! committed runs): with `lit` it brackets the whole change.
+//!
+//! **Samples (common random numbers).** Sample s has seed `lattice_seed(s)`; a fixed-lattice
+//! cell uses lattice s mod 5 ([`FIXED_LATTICES`], scene seed `lattice_seed(500 + k)`) and draws
+//! the disk's roughness from the sample's seed, and every cell uses the same samples, so the
+//! effects are paired. An effect Δ = cell − `lit` is computed on the (angle, sample) pairs that
+//! completed in both cells. Its standard error is the harness's bootstrap over the samples,
+//! resampled jointly across cells and angles (`harness::bootstrap`), which keeps the pairing.
+//!
+//! **Quantities** (the estimators of Figs 4.5–4.6): `e_plateau` (each sample's mean e on
+//! 2.5 ≤ cot γ ≤ 6, then the mean; `shared::ch4::e_plateau`), `beta0_plateau` (mean β over
+//! cot γ ≥ 2.5, fig4_06's estimator of "the stable maximum value β0"), `beta0_fit` (β0 of
+//! Walton's Eq 4.3 fitted to the per-angle means with that e and the disks' own inertia factor,
+//! `shared::ch4::walton_fit`), `mu0_slope` (μ0 from the sliding branch, Eq A.10, on cot γ =
+//! 0.25 … 2, `shared::ch4::slope_mu0`). Factorial effects: for a contrast c (a factor's sign, or
+//! the product of two factors' signs, ±1 per cell) the effect is (1/8) Σ c·y over the 16 cells
+//! (for a main effect: the mean with the factor minus the mean without).
+//!
+//! **Fidelities.** quick: `lit`, `fA` and `fD`, at cot γ = 0.5, 2, 5, 3 samples (27
+//! impacts, ≈ 33 s of CPU on 2026-12-22's machine): a check that the plan runs and the
+//! reduction is whole; its effects are not resolved. full: 21 cells × 8 angles (cot γ = 0.25,
+//! 0.5, 1, 2, 3.33, 5, 6.67, 10, the grid the text's fit ranges need) × 32 samples (5376
+//! impacts; 1.1–1.4 s of CPU each on 2026-12-22's machine, on which `restitution bench` ran
+//! 2.8× slower than the 0.43 s anchor's). 32, not the text's 100: the per-impact β at cot γ ≥
+//! 2.5 scatters by ≈ 1–5 (the normal impact's spin over v_t = 0.01–0.03 c), so even 100 samples
+//! leave se(Δ beta0_plateau) ≈ 0.5; the sliding-branch μ0 and e are resolved at 32 (se ≈ 0.01
+//! and 0.02 for the factorial's main effects). Raise `--samples` as the cache allows; the
+//! literal cell is shared with Figs 4.5–4.7's literal reruns through the pool `ch4` (label
+//! prefix `lit`).
+//!
+//! **Reference data:** `reference-data/sens_ch4.json`.
+
+use super::shared::ch4;
+use crate::forces::SpringEnds;
+use crate::harness::{
+    Bar, BarChart, FailureBound, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
+};
+use crate::lattice::{DiskOptions, RectSurface, RoughnessDraw, Sampling};
+use crate::scene::presets::SurfaceReading;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The case.
+pub struct Case;
+
+/// Fixed lattices of the fixed-lattice readings (Ch. 4 shows one; at least 5 give the
+/// between-lattice spread).
+pub const FIXED_LATTICES: u64 = 5;
+/// Sample index whose seed is fixed lattice 0's (`lattice_seed(500 + k)`, as the probe
+/// `examples/ch4_readings.rs`).
+const LATTICE_BASE: u64 = 500;
+/// tan γ at full fidelity: cot γ = 0.25, 0.5, 1, 2 (the sliding branch) and 3.33, 5, 6.67, 10
+/// (the plateau).
+const TANS_FULL: [f64; 8] = [4.0, 2.0, 1.0, 0.5, 0.3, 0.2, 0.15, 0.1];
+/// tan γ at quick fidelity: cot γ = 0.5, 2, 5.
+const TANS_QUICK: [f64; 3] = [2.0, 0.5, 0.2];
+/// The dissertation's values (Ch. 4.3): e, β0, μ0.
+const TEXT: [(&str, f64); 4] = [("e_plateau", 0.8), ("beta0_plateau", 0.56), ("beta0_fit", 0.56), ("mu0_slope", 0.18)];
+/// The factors of the 2⁴ factorial, as (letter, what it switches).
+pub const FACTORS: [(char, &str); 4] = [
+    ('A', "wall: populated chain, vertex ends (1+8)"),
+    ('B', "disk: boundary ring + sliver filter (2)"),
+    ('C', "roughness: folding draws redrawn (3)"),
+    ('D', "wall: k in its own bond length (7)"),
+];
+
+/// A cell: a label prefix, what it changes from the literal reading, and the reading.
+struct Cell {
+    name: String,
+    what: String,
+    reading: SurfaceReading,
+}
+
+/// The literal reading with the factors `on` (letters of [`FACTORS`]) switched.
+fn factorial(on: &str) -> SurfaceReading {
+    let mut r = SurfaceReading::literal_ch4(0);
+    for f in on.chars() {
+        match f {
+            'A' => {
+                r.wall_surface = RectSurface::Chain;
+                r.ends = SpringEnds::Vertex;
+            }
+            'B' => r.disk_options = DiskOptions::default(),
+            'C' => r.roughness_draw = RoughnessDraw::Redraw,
+            'D' => r.wall_own_unit = true,
+            _ => unreachable!("factor {f}"),
+        }
+    }
+    r
+}
+
+/// The name of the factorial cell with factors `on`: `lit` for none.
+fn factorial_name(on: &str) -> String {
+    if on.is_empty() {
+        "lit".into()
+    } else {
+        format!("f{on}")
+    }
+}
+
+/// The factor subsets of the 2⁴ factorial, in standard order (A fastest).
+fn subsets() -> Vec<String> {
+    (0..16u32)
+        .map(|m| FACTORS.iter().enumerate().filter(|(i, _)| m >> i & 1 == 1).map(|(_, (c, _))| *c).collect())
+        .collect()
+}
+
+fn cells(fidelity: Fidelity) -> Vec<Cell> {
+    let lit = SurfaceReading::literal_ch4(0);
+    let fac = |on: &str| Cell {
+        name: factorial_name(on),
+        what: if on.is_empty() {
+            "literal reading".into()
+        } else {
+            on.chars()
+                .map(|c| FACTORS.iter().find(|f| f.0 == c).map_or(String::new(), |f| format!("{c}: {}", f.1)))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        },
+        reading: factorial(on),
+    };
+    let one = |name: &str, what: &str, reading| Cell { name: name.into(), what: what.into(), reading };
+    match fidelity {
+        Fidelity::Quick => ["", "A", "D"].into_iter().map(fac).collect(),
+        Fidelity::Full => {
+            let mut v: Vec<Cell> = subsets().iter().map(|s| fac(s)).collect();
+            v.push(one(
+                "wall_chain",
+                "1: wall: populated chain, normal ends",
+                SurfaceReading { wall_surface: RectSurface::Chain, ..lit },
+            ));
+            v.push(one(
+                "uniform",
+                "4: sampling uniform by area",
+                SurfaceReading { sampling: Sampling::Uniform, ..lit },
+            ));
+            v.push(one(
+                "redrawn",
+                "6: both lattices redrawn per sample",
+                SurfaceReading { fixed_lattice: None, ..lit },
+            ));
+            v.push(one(
+                "vertex",
+                "8: central force beyond a spring's end",
+                SurfaceReading { ends: SpringEnds::Vertex, ..lit },
+            ));
+            v.push(one("present", "present reading (1+2+3+4+6+8)", SurfaceReading::PRESENT));
+            v
+        }
+    }
+}
+
+fn tans(fidelity: Fidelity) -> &'static [f64] {
+    match fidelity {
+        Fidelity::Quick => &TANS_QUICK,
+        Fidelity::Full => &TANS_FULL,
+    }
+}
+
+/// Samples per cell and angle: quick 3 (the fewest from which a bootstrap se means something), full 32 (see the module doc, "Fidelities").
+fn samples(cfg: &RunConfig) -> u64 {
+    super::shared::samples(cfg, 3, 32)
+}
+
+/// The runs of cell `c` at sample `s`, angle `tan`.
+fn run(cfg: &RunConfig, c: &Cell, tan: f64, s: u64) -> RunSpec {
+    let mut scene = ch4::scene(tan, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
+    let mut reading = c.reading;
+    if reading.fixed_lattice.is_some() {
+        reading.fixed_lattice = Some(ch4::seed(cfg, LATTICE_BASE + s % FIXED_LATTICES));
+    }
+    reading.apply(&mut scene, ch4::seed(cfg, s));
+    ch4::run(&c.name, tan, s, scene)
+}
+
+/// The four quantities of one set of runs of one prefix.
+#[derive(Clone, Debug, Default)]
+struct Quantities {
+    e_plateau: Option<f64>,
+    beta0_plateau: Option<f64>,
+    beta0_fit: Option<f64>,
+    mu0_slope: Option<f64>,
+    /// Why Walton's fit failed, if it did.
+    fit_error: Option<String>,
+}
+
+impl Quantities {
+    fn get(&self, q: &str) -> Option<f64> {
+        match q {
+            "e_plateau" => self.e_plateau,
+            "beta0_plateau" => self.beta0_plateau,
+            "beta0_fit" => self.beta0_fit,
+            "mu0_slope" => self.mu0_slope,
+            _ => None,
+        }
+    }
+}
+
+/// The quantities of the runs `prefix` among `runs`.
+fn quantities(runs: &[RunResult], prefix: &str) -> Quantities {
+    let beta = ch4::series(runs, prefix, "beta", prefix, "β");
+    let far: Vec<f64> = ch4::samples_of(runs, prefix, "beta")
+        .into_iter()
+        .filter(|(c, _)| *c >= ch4::E_RANGE.0 - 1e-9)
+        .map(|(_, b)| b)
+        .collect();
+    let mut q = Quantities {
+        e_plateau: ch4::e_plateau(runs, prefix).map(|p| p.mean),
+        beta0_plateau: (!far.is_empty()).then(|| far.iter().sum::<f64>() / far.len() as f64),
+        ..Default::default()
+    };
+    match ch4::walton_fit(runs, prefix, &beta) {
+        Ok(w) => {
+            q.mu0_slope = ch4::slope_mu0(&beta, w.e, w.k).map(|m| m.0);
+            match w.fit {
+                Ok(f) => q.beta0_fit = Some(f.params[1].value),
+                Err(err) => q.fit_error = Some(err),
+            }
+        }
+        Err(err) => q.fit_error = Some(err),
+    }
+    q
+}
+
+/// (tan, sample) of the completed runs of `prefix`.
+fn completed(runs: &[RunResult], prefix: &str) -> BTreeSet<(u64, u64)> {
+    runs.iter()
+        .filter(|r| ch4::is(r, prefix) && r.result.is_ok())
+        .map(|r| (r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64))
+        .collect()
+}
+
+/// The runs of `a` and `b` at the (angle, sample) pairs completed in both.
+fn paired(runs: &[RunResult], a: &str, b: &str) -> Vec<RunResult> {
+    let both: BTreeSet<(u64, u64)> = completed(runs, a).intersection(&completed(runs, b)).copied().collect();
+    runs.iter()
+        .filter(|r| ch4::is(r, a) || ch4::is(r, b))
+        .filter(|r| both.contains(&(r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64)))
+        .cloned()
+        .collect()
+}
+
+impl Reproduction for Case {
+    fn id(&self) -> &'static str {
+        "sens_ch4"
+    }
+
+    fn title(&self) -> &'static str {
+        "Sensitivity of Ch. 4's e, β0 and μ0 to the choices the text leaves open"
+    }
+
+    fn claim(&self) -> &'static str {
+        "Under the literal reading of Ch. 4, e ≈ 0.8 on 2.5 ≤ cot γ ≤ 6, β0 = 0.56 and μ0 = 0.18; each unstated choice's effect on them, measured."
+    }
+
+    fn pool(&self) -> Option<&'static str> {
+        Some(ch4::POOL)
+    }
+
+    fn failure_bound(&self, runs: usize) -> FailureBound {
+        FailureBound::all(
+            runs,
+            "a study of readings, some of which fail the energy check by construction (the chain wall with the \
+             literal normal ends, the chain's cells folded by plain roughness): each cell's failures are reported \
+             (`failed_<cell>`), and an effect uses only the impacts that completed in both cells",
+        )
+    }
+
+    fn full_cost_estimate_s(&self) -> Option<f64> {
+        let cfg = RunConfig::new(Fidelity::Full);
+        let n = cells(Fidelity::Full).len() * TANS_FULL.len() * samples(&cfg) as usize;
+        Some(n as f64 * ch4::IMPACT_CPU_S)
+    }
+
+    fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        let mut out = Vec::new();
+        for c in cells(cfg.fidelity) {
+            for &t in tans(cfg.fidelity) {
+                for s in 0..samples(cfg) {
+                    out.push(run(cfg, &c, t, s));
+                }
+            }
+        }
+        out
+    }
+
+    fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
+        let cells = cells(cfg.fidelity);
+        let mut out = Outcome {
+            plot: PlotSpec {
+                x_label: "cot γ".into(),
+                y_label: "β".into(),
+                series: vec!["lit".into(), "present".into(), "fA".into()],
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let own: BTreeMap<&str, Quantities> =
+            cells.iter().map(|c| (c.name.as_str(), quantities(runs, &c.name))).collect();
+        let lit = own.get("lit").ok_or_else(|| fail("no literal cell".into()))?;
+        for (q, _) in TEXT {
+            if let Some(v) = lit.get(q) {
+                out.values.insert(format!("{q}_lit"), v);
+            }
+        }
+        // Paired effects: Δ = cell − lit on the pairs completed in both.
+        let mut delta: BTreeMap<&str, Quantities> = BTreeMap::new();
+        for c in cells.iter().filter(|c| c.name != "lit") {
+            let both = paired(runs, &c.name, "lit");
+            let (a, b) = (quantities(&both, &c.name), quantities(&both, "lit"));
+            let d = |x: Option<f64>, y: Option<f64>| Some(x? - y?);
+            delta.insert(
+                &c.name,
+                Quantities {
+                    e_plateau: d(a.e_plateau, b.e_plateau),
+                    beta0_plateau: d(a.beta0_plateau, b.beta0_plateau),
+                    beta0_fit: d(a.beta0_fit, b.beta0_fit),
+                    mu0_slope: d(a.mu0_slope, b.mu0_slope),
+                    fit_error: None,
+                },
+            );
+            for (q, _) in TEXT {
+                if let Some(v) = own[c.name.as_str()].get(q) {
+                    out.values.insert(format!("{q}_{}", c.name), v);
+                }
+                if let Some(v) = delta[c.name.as_str()].get(q) {
+                    out.values.insert(format!("d_{q}_{}", c.name), v);
+                }
+            }
+        }
+        // Factorial effects over the 16 cells (full fidelity only).
+        let mut effects: Vec<(String, String, Quantities)> = Vec::new();
+        let sub = subsets();
+        if sub.iter().all(|s| own.contains_key(factorial_name(s).as_str())) {
+            let mut contrasts: Vec<(String, String)> =
+                FACTORS.iter().map(|(c, w)| (c.to_string(), format!("main effect {c} (2⁴): {w}"))).collect();
+            for i in 0..4 {
+                for j in i + 1..4 {
+                    let (a, b) = (FACTORS[i].0, FACTORS[j].0);
+                    contrasts.push((format!("{a}{b}"), format!("interaction {a}×{b} (2⁴)")));
+                }
+            }
+            for (key, what) in contrasts {
+                let mut q = Quantities::default();
+                for (name, _) in TEXT {
+                    let mut sum = Some(0.0);
+                    for s in &sub {
+                        let sign: f64 = key.chars().map(|f| if s.contains(f) { 1.0 } else { -1.0 }).product();
+                        sum = sum.zip(own[factorial_name(s).as_str()].get(name)).map(|(a, y)| a + sign * y);
+                    }
+                    let v = sum.map(|s| s / 8.0);
+                    match name {
+                        "e_plateau" => q.e_plateau = v,
+                        "beta0_plateau" => q.beta0_plateau = v,
+                        "beta0_fit" => q.beta0_fit = v,
+                        _ => q.mu0_slope = v,
+                    }
+                    if let Some(v) = v {
+                        out.values.insert(format!("effect_{key}_{name}"), v);
+                    }
+                }
+                effects.push((key, what, q));
+            }
+        }
+        // Tornado charts: one-at-a-time effects, then the factorial's.
+        for (q, text) in TEXT {
+            let mut bars: Vec<Bar> = cells
+                .iter()
+                .filter(|c| c.name != "lit")
+                .filter_map(|c| {
+                    delta[c.name.as_str()].get(q).map(|v| Bar { label: c.what.clone(), value: v, se: None })
+                })
+                .collect();
+            bars.extend(
+                effects.iter().filter_map(|(_, w, e)| e.get(q).map(|v| Bar { label: w.clone(), value: v, se: None })),
+            );
+            let marks = lit.get(q).map(|l| vec![("gap: text − literal".to_string(), text - l)]).unwrap_or_default();
+            out.bars.push(BarChart { name: q.into(), quantity: format!("Δ {q}"), bars, marks });
+        }
+        // Series, failures and energy errors per cell.
+        let mut failed_total = 0;
+        for c in &cells {
+            let mine: Vec<&RunResult> = runs.iter().filter(|r| ch4::is(r, &c.name)).collect();
+            let failed = mine.iter().filter(|r| r.result.is_err()).count();
+            failed_total += failed;
+            let de = mine.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
+            out.values.insert(format!("failed_{}", c.name), failed as f64);
+            out.values.insert(format!("max_energy_error_{}", c.name), de);
+            let q = &own[c.name.as_str()];
+            let f = |v: Option<f64>| v.map_or("−".into(), |v| format!("{v:.3}"));
+            out.notes.push(format!(
+                "{} ({}): e_plateau {}, beta0_plateau {}, beta0_fit {}{}, mu0_slope {}; {failed} of {} impacts failed; \
+                 largest energy error {de:.2e}.",
+                c.name,
+                c.what,
+                f(q.e_plateau),
+                f(q.beta0_plateau),
+                f(q.beta0_fit),
+                q.fit_error.as_ref().map_or(String::new(), |e| format!(" (Walton's fit failed: {e})")),
+                f(q.mu0_slope),
+                mine.len()
+            ));
+            out.series.push(ch4::series(runs, &c.name, "beta", &c.name, "β"));
+        }
+        if failed_total == runs.len() {
+            return Err(fail("every run failed".into()));
+        }
+        // Between-lattice spread of the literal reading (its fixed lattices).
+        let per_lattice = |obs: &str, far: bool| -> Vec<(u64, Vec<f64>)> {
+            let mut m: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+            for r in runs.iter().filter(|r| ch4::is(r, "lit")) {
+                let cot = r.spec.coord("cot");
+                let inside =
+                    if far { cot >= ch4::E_RANGE.0 - 1e-9 } else { (ch4::E_RANGE.0..=ch4::E_RANGE.1).contains(&cot) };
+                if let (true, Some(v)) = (inside, r.get(obs)) {
+                    m.entry(r.spec.coord("sample") as u64 % FIXED_LATTICES).or_default().push(v);
+                }
+            }
+            m.into_iter().collect()
+        };
+        for (obs, far, name) in [("e", false, "e_plateau"), ("beta", true, "beta0_plateau")] {
+            let lat = per_lattice(obs, far);
+            let means: Vec<f64> = lat.iter().map(|(_, v)| v.iter().sum::<f64>() / v.len() as f64).collect();
+            if let Some(sd) = crate::harness::bootstrap::sd(&means) {
+                out.values.insert(format!("lattice_sd_{name}_lit"), sd);
+                let list: Vec<String> = lat
+                    .iter()
+                    .zip(&means)
+                    .map(|((k, v), m)| {
+                        let p = crate::harness::Point::reduce(0.0, v);
+                        format!("{k}: {m:.3} ± {:.3} ({} impacts)", p.and_then(|p| p.se).unwrap_or(f64::NAN), v.len())
+                    })
+                    .collect();
+                out.notes.push(format!(
+                    "Literal reading, {name} per fixed lattice (mean ± se of its impacts): {}; sd over the {} lattices {sd:.3}.",
+                    list.join(", "),
+                    means.len()
+                ));
+            }
+        }
+        Ok(out)
+    }
+}
