@@ -62,13 +62,14 @@
 //! **Reference data:** `reference-data/sens_ch4.json`.
 
 use super::shared::ch4;
+use super::shared::factorial::{self, cell_name, contrasts, describe, effect, subsets, Factor};
 use crate::forces::SpringEnds;
 use crate::harness::{
     Bar, BarChart, FailureBound, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
 };
 use crate::lattice::{DiskOptions, RectSurface, RoughnessDraw, Sampling};
 use crate::scene::presets::SurfaceReading;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 
 /// The case.
 pub struct Case;
@@ -87,7 +88,7 @@ const TANS_QUICK: [f64; 3] = [2.0, 0.5, 0.2];
 /// The dissertation's values (Ch. 4.3): e, β0, μ0.
 const TEXT: [(&str, f64); 4] = [("e_plateau", 0.8), ("beta0_plateau", 0.56), ("beta0_fit", 0.56), ("mu0_slope", 0.18)];
 /// The factors of the 2⁴ factorial, as (letter, what it switches).
-pub const FACTORS: [(char, &str); 4] = [
+pub const FACTORS: [Factor; 4] = [
     ('A', "wall: populated chain, vertex ends (1+8)"),
     ('B', "disk: boundary ring + sliver filter (2)"),
     ('C', "roughness: folding draws redrawn (3)"),
@@ -119,41 +120,14 @@ fn factorial(on: &str) -> SurfaceReading {
     r
 }
 
-/// The name of the factorial cell with factors `on`: `lit` for none.
-fn factorial_name(on: &str) -> String {
-    if on.is_empty() {
-        "lit".into()
-    } else {
-        format!("f{on}")
-    }
-}
-
-/// The factor subsets of the 2⁴ factorial, in standard order (A fastest).
-fn subsets() -> Vec<String> {
-    (0..16u32)
-        .map(|m| FACTORS.iter().enumerate().filter(|(i, _)| m >> i & 1 == 1).map(|(_, (c, _))| *c).collect())
-        .collect()
-}
-
 fn cells(fidelity: Fidelity) -> Vec<Cell> {
     let lit = SurfaceReading::literal_ch4(0);
-    let fac = |on: &str| Cell {
-        name: factorial_name(on),
-        what: if on.is_empty() {
-            "literal reading".into()
-        } else {
-            on.chars()
-                .map(|c| FACTORS.iter().find(|f| f.0 == c).map_or(String::new(), |f| format!("{c}: {}", f.1)))
-                .collect::<Vec<_>>()
-                .join(" + ")
-        },
-        reading: factorial(on),
-    };
+    let fac = |on: &str| Cell { name: cell_name(on), what: describe(on, &FACTORS), reading: factorial(on) };
     let one = |name: &str, what: &str, reading| Cell { name: name.into(), what: what.into(), reading };
     match fidelity {
         Fidelity::Quick => ["", "A", "D"].into_iter().map(fac).collect(),
         Fidelity::Full => {
-            let mut v: Vec<Cell> = subsets().iter().map(|s| fac(s)).collect();
+            let mut v: Vec<Cell> = subsets(&FACTORS).iter().map(|s| fac(s)).collect();
             v.push(one(
                 "wall_chain",
                 "1: wall: populated chain, normal ends",
@@ -252,22 +226,9 @@ fn quantities(runs: &[RunResult], prefix: &str) -> Quantities {
     q
 }
 
-/// (tan, sample) of the completed runs of `prefix`.
-fn completed(runs: &[RunResult], prefix: &str) -> BTreeSet<(u64, u64)> {
-    runs.iter()
-        .filter(|r| ch4::is(r, prefix) && r.result.is_ok())
-        .map(|r| (r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64))
-        .collect()
-}
-
 /// The runs of `a` and `b` at the (angle, sample) pairs completed in both.
 fn paired(runs: &[RunResult], a: &str, b: &str) -> Vec<RunResult> {
-    let both: BTreeSet<(u64, u64)> = completed(runs, a).intersection(&completed(runs, b)).copied().collect();
-    runs.iter()
-        .filter(|r| ch4::is(r, a) || ch4::is(r, b))
-        .filter(|r| both.contains(&(r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64)))
-        .cloned()
-        .collect()
+    factorial::paired(runs, ch4::is, |r| (r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64), a, b)
 }
 
 impl Reproduction for Case {
@@ -361,25 +322,12 @@ impl Reproduction for Case {
         }
         // Factorial effects over the 16 cells (full fidelity only).
         let mut effects: Vec<(String, String, Quantities)> = Vec::new();
-        let sub = subsets();
-        if sub.iter().all(|s| own.contains_key(factorial_name(s).as_str())) {
-            let mut contrasts: Vec<(String, String)> =
-                FACTORS.iter().map(|(c, w)| (c.to_string(), format!("main effect {c} (2⁴): {w}"))).collect();
-            for i in 0..4 {
-                for j in i + 1..4 {
-                    let (a, b) = (FACTORS[i].0, FACTORS[j].0);
-                    contrasts.push((format!("{a}{b}"), format!("interaction {a}×{b} (2⁴)")));
-                }
-            }
-            for (key, what) in contrasts {
+        let sub = subsets(&FACTORS);
+        if sub.iter().all(|s| own.contains_key(cell_name(s).as_str())) {
+            for (key, what) in contrasts(&FACTORS) {
                 let mut q = Quantities::default();
                 for (name, _) in TEXT {
-                    let mut sum = Some(0.0);
-                    for s in &sub {
-                        let sign: f64 = key.chars().map(|f| if s.contains(f) { 1.0 } else { -1.0 }).product();
-                        sum = sum.zip(own[factorial_name(s).as_str()].get(name)).map(|(a, y)| a + sign * y);
-                    }
-                    let v = sum.map(|s| s / 8.0);
+                    let v = effect(&key, &sub, |s| own[cell_name(s).as_str()].get(name));
                     match name {
                         "e_plateau" => q.e_plateau = v,
                         "beta0_plateau" => q.beta0_plateau = v,
@@ -412,9 +360,8 @@ impl Reproduction for Case {
         let mut failed_total = 0;
         for c in &cells {
             let mine: Vec<&RunResult> = runs.iter().filter(|r| ch4::is(r, &c.name)).collect();
-            let failed = mine.iter().filter(|r| r.result.is_err()).count();
+            let (failed, de) = factorial::tally(&mine);
             failed_total += failed;
-            let de = mine.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
             out.values.insert(format!("failed_{}", c.name), failed as f64);
             out.values.insert(format!("max_energy_error_{}", c.name), de);
             let q = &own[c.name.as_str()];

@@ -36,6 +36,7 @@
 //! **Reference data:** `reference-data/sens_ch5.json`.
 
 use super::shared::ch5::{self, Reading};
+use super::shared::factorial::{self, cell_name, contrasts, describe, effect, subsets, Factor};
 use crate::forces::SpringEnds;
 use crate::harness::{
     Bar, BarChart, FailureBound, Fidelity, HarnessError, Job, Outcome, PlotSpec, Point, Reproduction, RunConfig,
@@ -43,7 +44,7 @@ use crate::harness::{
 };
 use crate::lattice::{DiskOptions, RectSurface, RoughnessDraw};
 use crate::scene::presets::SurfaceReading;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
 
 /// The case.
 pub struct Case;
@@ -57,7 +58,7 @@ const HIGH: [f64; 3] = [4.5, 6.0, 10.0];
 /// The walls: (name, k_a^(w)/k_a^(d)).
 const WALLS: [(&str, f64); 2] = [("soft", ch5::SOFT), ("hard", ch5::HARD)];
 /// The factors of the 2³ factorial: (letter, what it switches).
-pub const FACTORS: [(char, &str); 3] = [
+pub const FACTORS: [Factor; 3] = [
     ('A', "wall: populated chain, vertex ends (1+8)"),
     ('B', "disk: boundary ring + sliver filter (2)"),
     ('C', "roughness: folding draws redrawn (3)"),
@@ -87,38 +88,13 @@ fn factorial(on: &str) -> SurfaceReading {
     r
 }
 
-fn factorial_name(on: &str) -> String {
-    if on.is_empty() {
-        "lit".into()
-    } else {
-        format!("f{on}")
-    }
-}
-
-fn subsets() -> Vec<String> {
-    (0..8u32)
-        .map(|m| FACTORS.iter().enumerate().filter(|(i, _)| m >> i & 1 == 1).map(|(_, (c, _))| *c).collect())
-        .collect()
-}
-
 fn cells(fidelity: Fidelity) -> Vec<Cell> {
-    let fac = |on: &str| Cell {
-        name: factorial_name(on),
-        what: if on.is_empty() {
-            "literal reading".into()
-        } else {
-            on.chars()
-                .map(|c| FACTORS.iter().find(|f| f.0 == c).map_or(String::new(), |f| format!("{c}: {}", f.1)))
-                .collect::<Vec<_>>()
-                .join(" + ")
-        },
-        reading: factorial(on),
-    };
+    let fac = |on: &str| Cell { name: cell_name(on), what: describe(on, &FACTORS), reading: factorial(on) };
     let lit = SurfaceReading::literal_ch5();
     match fidelity {
         Fidelity::Quick => ["", "A"].into_iter().map(fac).collect(),
         Fidelity::Full => {
-            let mut v: Vec<Cell> = subsets().iter().map(|s| fac(s)).collect();
+            let mut v: Vec<Cell> = subsets(&FACTORS).iter().map(|s| fac(s)).collect();
             v.push(Cell {
                 name: "wall_chain".into(),
                 what: "1: wall: populated chain, normal ends".into(),
@@ -203,20 +179,8 @@ fn quantities(runs: &[RunResult], prefix: &str) -> BTreeMap<&'static str, f64> {
     q
 }
 
-fn completed(runs: &[RunResult], prefix: &str) -> BTreeSet<(u64, u64)> {
-    runs.iter()
-        .filter(|r| is(r, prefix) && r.result.is_ok())
-        .map(|r| (r.spec.coord("psi1").to_bits(), r.spec.coord("sample") as u64))
-        .collect()
-}
-
 fn paired(runs: &[RunResult], a: &str, b: &str) -> Vec<RunResult> {
-    let both: BTreeSet<(u64, u64)> = completed(runs, a).intersection(&completed(runs, b)).copied().collect();
-    runs.iter()
-        .filter(|r| is(r, a) || is(r, b))
-        .filter(|r| both.contains(&(r.spec.coord("psi1").to_bits(), r.spec.coord("sample") as u64)))
-        .cloned()
-        .collect()
+    factorial::paired(runs, is, |r| (r.spec.coord("psi1").to_bits(), r.spec.coord("sample") as u64), a, b)
 }
 
 impl Reproduction for Case {
@@ -306,23 +270,13 @@ impl Reproduction for Case {
                 own.insert(c.name.clone(), mine);
             }
             // 2³ factorial effects: (1/4) Σ c·y over the 8 cells.
-            let sub = subsets();
+            let sub = subsets(&FACTORS);
             let mut effects: Vec<(String, BTreeMap<&str, f64>)> = Vec::new();
-            if sub.iter().all(|s| own.contains_key(&factorial_name(s))) {
-                let mut contrasts: Vec<(String, String)> =
-                    FACTORS.iter().map(|(c, t)| (c.to_string(), format!("main effect {c} (2³): {t}"))).collect();
-                for (a, b) in [('A', 'B'), ('A', 'C'), ('B', 'C')] {
-                    contrasts.push((format!("{a}{b}"), format!("interaction {a}×{b} (2³)")));
-                }
-                for (key, what) in contrasts {
+            if sub.iter().all(|s| own.contains_key(&cell_name(s))) {
+                for (key, what) in contrasts(&FACTORS) {
                     let mut e = BTreeMap::new();
                     for q in QUANTITIES {
-                        let mut sum = Some(0.0);
-                        for s in &sub {
-                            let sign: f64 = key.chars().map(|f| if s.contains(f) { 1.0 } else { -1.0 }).product();
-                            sum = sum.zip(own[&factorial_name(s)].get(q)).map(|(a, y)| a + sign * y);
-                        }
-                        if let Some(v) = sum.map(|s| s / 4.0) {
+                        if let Some(v) = effect(&key, &sub, |s| own[&cell_name(s)].get(q).copied()) {
                             out.values.insert(format!("effect_{key}_{q}_{w}"), v);
                             e.insert(q, v);
                         }
@@ -344,9 +298,8 @@ impl Reproduction for Case {
             for c in &cells {
                 let p = prefix(&c.name, w);
                 let mine: Vec<&RunResult> = runs.iter().filter(|r| is(r, &p)).collect();
-                let failed = mine.iter().filter(|r| r.result.is_err()).count();
+                let (failed, de) = factorial::tally(&mine);
                 failed_total += failed;
-                let de = mine.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
                 out.values.insert(format!("failed_{p}"), failed as f64);
                 out.values.insert(format!("max_energy_error_{p}"), de);
                 let q = &own[&c.name];

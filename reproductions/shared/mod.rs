@@ -1,11 +1,13 @@
 //! Code shared by several cases, not cases themselves (no reference data): the run plans
-//! and reductions of the pools `ch4`, `ch5` and `ch6`, the work–precision reduction, and our
+//! and reductions of the pools `ch4`, `ch5` and `ch6`, the factorial designs of the sensitivity
+//! studies, the work–precision reduction, and our
 //! random lattice's measured elastic constants.
 
 pub mod ch4;
 pub mod ch5;
 pub mod ch6;
 pub mod economies;
+pub mod factorial;
 pub mod wp;
 
 use crate::harness::{Fidelity, RunConfig};
