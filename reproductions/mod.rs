@@ -110,6 +110,7 @@ pub const FULL_TIER_COMMITTED: &[&str] = &[
     "fig6_01",
     "fig6_02",
     "fig6_03",
+    "sens_ch4",
     "stability_dt",
     "wp_oblique",
     "wp_resolution",

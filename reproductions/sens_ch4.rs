@@ -295,6 +295,10 @@ impl Reproduction for Case {
                 out.values.insert(format!("{q}_lit"), v);
             }
         }
+        if let (None, Some(err)) = (lit.beta0_fit, &lit.fit_error) {
+            out.pending
+                .insert("beta0_fit_lit".into(), format!("Walton's Eq 4.3 does not fit the literal reading's β: {err}"));
+        }
         // Paired effects: Δ = cell − lit on the pairs completed in both.
         let mut delta: BTreeMap<&str, Quantities> = BTreeMap::new();
         for c in cells.iter().filter(|c| c.name != "lit") {
@@ -343,9 +347,11 @@ impl Reproduction for Case {
         }
         // Tornado charts: one-at-a-time effects, then the factorial's.
         for (q, text) in TEXT {
+            // One change at a time and the factorial's contrasts; the cells that switch two or
+            // more factors are in the values (`d_<quantity>_<cell>`) and the notes.
             let mut bars: Vec<Bar> = cells
                 .iter()
-                .filter(|c| c.name != "lit")
+                .filter(|c| c.name != "lit" && !(c.name.starts_with('f') && c.name.len() > 2))
                 .filter_map(|c| {
                     delta[c.name.as_str()].get(q).map(|v| Bar { label: c.what.clone(), value: v, se: None })
                 })

@@ -266,7 +266,10 @@ impl Reproduction for Case {
                 for (q, v) in &d {
                     out.values.insert(format!("d_{q}_{w}_{}", c.name), *v);
                 }
-                deltas.push((c.what.clone(), d));
+                // One change at a time in the charts; cells of two or more factors in the values.
+                if !(c.name.starts_with('f') && c.name.len() > 2) {
+                    deltas.push((c.what.clone(), d));
+                }
                 own.insert(c.name.clone(), mine);
             }
             // 2³ factorial effects: (1/4) Σ c·y over the 8 cells.
@@ -314,6 +317,9 @@ impl Reproduction for Case {
                 ));
                 out.series.push(Series::from_samples(p.clone(), "e", &es(runs, &p)));
             }
+        }
+        for (w, _) in WALLS.iter().filter(|w| !walls(cfg.fidelity).contains(w)) {
+            out.pending.insert(format!("e_max_{w}_lit"), format!("the {} tier runs the soft wall only", cfg.fidelity));
         }
         if failed_total == runs.len() {
             return Err(fail("every run failed".into()));

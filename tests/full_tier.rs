@@ -43,6 +43,7 @@ cases!(
     fig6_01,
     fig6_02,
     fig6_03,
+    sens_ch4,
     stability_dt,
     wp_oblique,
     wp_resolution

@@ -157,14 +157,19 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   0 ≤ cot γ ≤ 2. Ch. 5 reads (4) as uniform by area (\"with the same density\") and (6) as everything \
                   redrawn (\"100 samples in random numbers\"). Every run so far uses SurfaceReading::PRESENT (populated \
                   wall chain, ring and sliver filter, redrawn draws, uniform sampling, all redrawn, central force at \
-                  the ends). First paired probe (examples/ch4_readings, 8 samples × cot γ = 10, 5, 3.33, 1, 0.5, \
-                  4 fixed lattices): literal e = 0.665 ± 0.043 on cot γ ≥ 2.5, β = −0.11 ± 0.38 there and −0.89 ± 0.05 \
-                  on cot γ ≤ 1; present minus literal: Δβ(cot γ ≤ 1) = +0.28 ± 0.10, Δβ(cot γ ≥ 2.5) = +0.27 ± 0.60. \
-                  Second probe (16 samples, same angles): the wall's surface dominates — literal with the present \
-                  populated chain (and vertex ends) gives β = 0.67 ± 0.18 on cot γ ≥ 2.5 and −0.11 ± 0.05 on cot γ ≤ 1 \
-                  (Δβ sliding +0.81 ± 0.06, energy error up to 8·10⁻³), the present reading with the literal hull wall \
-                  −1.11 ± 0.11 and −1.01 ± 0.01 (a 13-facet hull top is a nearly smooth plane). Per-impact β at large \
-                  cot γ scatters by ≈ 1, so resolving a Δβ0 of 0.05 needs ≈ 1000 paired samples per cell.",
+                  the ends). Measured by the case sens_ch4 (`restitution run sens_ch4 --full`: 2⁴ factorial of the \
+                  chain wall with vertex ends A, ring + sliver filter B, redrawn roughness C, the wall in its own \
+                  bond length D, plus choices 1, 4, 6, 8 alone and the present reading; 32 paired samples × 8 angles, \
+                  5 fixed lattices; se from the bootstrap over samples): the literal reading gives e = 0.702 ± 0.017, \
+                  beta0_plateau = −0.38 ± 0.28, μ0 (sliding slope) = 0.015 ± 0.007 against the text's 0.8, 0.56, 0.18. \
+                  The wall's surface carries the friction: A's main effect on μ0 is +0.112 ± 0.005 (alone +0.121 ± \
+                  0.009, to 0.136), no other choice moves μ0 by more than 0.013; on e, A +0.118 ± 0.010 and D +0.069 \
+                  ± 0.013 (A and D together: e = 0.830), uniform sampling −0.100 ± 0.020 and the ring −0.086 ± \
+                  0.020 alone; on beta0_plateau, A +0.72 ± 0.14 with an A×B interaction +0.35 ± 0.13, the best cell \
+                  +0.30 ± 0.3. The vertex fallback (8) changes nothing on the hull wall (its facets' ends are never \
+                  reached: Δ = 0 exactly). The literal reading's mean β rises monotonically from −0.97 (cot γ = 0.25) \
+                  to −0.04 ± 0.51 (cot γ = 10) with no plateau; Walton's fit of Eq 4.3 leaves β0 undetermined (singular) \
+                  in 4 of 21 cells (fC, fBC, fD, fBD), whose means stay near −1 or still rise at cot γ = 10. sens_ch5 measures choices 1, 2, 3, 8 for Ch. 5's e > 1.",
         affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {
