@@ -379,6 +379,8 @@ mod tests {
     }
 
     proptest! {
+        // A fixed seed: the same cases on every run and thread count.
+        #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20041), ..ProptestConfig::with_cases(256) })]
         /// Whatever the seed, size and temperature, the centre-of-mass velocity and
         /// angular momentum vanish after removal (relative to the thermal speed).
         #[test]

@@ -114,7 +114,8 @@ fn pefrl_is_more_accurate_than_forest_ruth_at_equal_cost() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    // A fixed seed: the same cases on every run and thread count.
+    #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20041), ..ProptestConfig::with_cases(24) })]
 
     #[test]
     fn momentum_is_conserved_without_walls(seed in 0u64..1000, m in 0usize..4, kb in 0.0f64..20.0) {

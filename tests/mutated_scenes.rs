@@ -203,7 +203,14 @@ fn a_mutated_preset_errs_naming_a_field_or_runs() {
             p
         })
         .collect();
-    let config = ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() };
+    // A fixed seed: CI sees the same 256 mutations every run (set PROPTEST_RNG_SEED to explore others).
+    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(20041);
+    let config = ProptestConfig {
+        cases: 256,
+        failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed),
+        ..ProptestConfig::default()
+    };
     let mut runner = proptest::test_runner::TestRunner::new(config);
     let strategy = (0usize..2, mutation(), any::<prop::sample::Index>());
     let result = runner.run(&strategy, |(which, m, pick)| {

@@ -321,6 +321,8 @@ mod tests {
     }
 
     proptest! {
+        // A fixed seed: the same cases on every run and thread count.
+        #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20041), ..ProptestConfig::with_cases(256) })]
         #[test]
         fn packed_pass_is_bit_identical_to_the_scalar_reference(
             seed in 1u64..u64::MAX, m in 1usize..60, quartic in any::<bool>()

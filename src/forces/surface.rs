@@ -1236,7 +1236,8 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        // A fixed seed: the same cases on every run and thread count.
+        #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20041), ..ProptestConfig::with_cases(64) })]
 
         /// Momentum and angular momentum are conserved; points above the chain never
         /// penetrate; every disk force is along the nearest spring's normal or from its end.

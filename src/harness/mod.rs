@@ -122,6 +122,10 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      energy builds its BlowUp through Sim::blow. Checked by `restitution verify-cache` over \
      every case.",
     ),
+    (
+        "17cc7b02f18d6c5d",
+        "before the aspect-ratio check of 2026-12-22: random_rect counts its sides' points in floating      point and rejects a width/height that needs more side points than `n` before converting      (at width = 1e-300 R the integer count wrapped and the allocation overflowed); for every      rectangle the old code built, the counts and every later operation are the same. Checked      by `restitution verify-cache` over every case.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

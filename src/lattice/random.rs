@@ -310,16 +310,17 @@ fn rect_points(
     rng: &mut impl rand::Rng,
 ) -> Result<RectPoints, LatticeError> {
     let s = (width * height / n as f64).sqrt();
-    let kx = ((width / s).round() as usize).max(1);
-    let ky = ((height / s).round() as usize).max(1);
-    let perimeter = 2 * (kx + ky);
-    if n < perimeter {
+    // Counted in floating point first: at an extreme aspect ratio (width/height = 1e-300) a side
+    // needs more points than a usize holds, and the integer count would wrap.
+    let (kxf, kyf) = ((width / s).round().max(1.0), (height / s).round().max(1.0));
+    if !(2.0 * (kxf + kyf) <= n as f64) {
         return Err(LatticeError::Invalid {
             name: "n",
             value: n as f64,
-            reason: "too few points to populate the four sides at the mean spacing",
+            reason: "too few points to populate the four sides at the mean spacing (width/height too extreme)",
         });
     }
+    let (kx, ky) = (kxf as usize, kyf as usize);
     let (x1, y1) = (x0 + width, y0 + height);
     let xs: Vec<f64> = (0..=kx).map(|k| if k == kx { x1 } else { x0 + width * (k as f64 / kx as f64) }).collect();
     let ys: Vec<f64> = (0..=ky).map(|k| if k == ky { y1 } else { y0 + height * (k as f64 / ky as f64) }).collect();
@@ -556,6 +557,18 @@ mod tests {
 
     fn rng(seed: u64) -> StdRng {
         StdRng::seed_from_u64(seed)
+    }
+
+    #[test]
+    fn an_extreme_aspect_ratio_is_an_error_naming_n_not_an_overflow() {
+        // Found by tests/mutated_scenes.rs: width scaled by 1e-300 made a side's point count
+        // wrap around usize and the side's allocation overflow.
+        for (w, h) in [(1e-300, 1.0), (1.0, 1e-300), (1e300, 1.0)] {
+            match random_rect(4000, w, h, Roughness::NONE, &mut rng(1)) {
+                Err(LatticeError::Invalid { name: "n", .. }) => {}
+                other => panic!("width {w}, height {h}: {:?}", other.map(|l| l.points.len())),
+            }
+        }
     }
 
     fn check_mesh(l: &Lattice) {

@@ -392,6 +392,8 @@ mod tests {
     }
 
     proptest! {
+        // A fixed seed: the same cases on every run and thread count.
+        #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20041), ..ProptestConfig::with_cases(256) })]
         /// Any rigid motion of any cloud: ω is recovered, the internal energy vanishes,
         /// and V and L match the field that was imposed.
         #[test]

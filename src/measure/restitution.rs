@@ -353,6 +353,8 @@ mod tests {
     }
 
     proptest! {
+        // A fixed seed: the same cases on every run and thread count.
+        #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20041), ..ProptestConfig::with_cases(256) })]
         /// The contact-point velocity of the disk above the wall agrees with Eq. A.3,
         /// v^(c) = v₁ − R ω₁ ẑ × n, for any normal orientation.
         #[test]
