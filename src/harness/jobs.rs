@@ -758,6 +758,9 @@ pub fn disk_on_wall_observables(d: &DiskOnWall) -> Result<(Observables, Arrays),
 /// the wall's impulse `impulse_x`, `impulse_y` (m c); at the recorded sample of largest
 /// normal force `t_peak` (R/c), `com_x_peak`, `com_y_peak` (R); and the lowest recorded
 /// centre height `com_y_min` (R). Recorded samples are every `RunOptions::record_every` steps.
+/// A run continued with `stop.until_quiet` adds `recontacts` (contacts after the first
+/// separation), `recontact_impulse_x`, `recontact_impulse_y` (their ∫ F dt, m c) and
+/// `t_last_contact` (R/c).
 pub fn impact_observables(rec: &ImpactRecord, points: usize) -> Observables {
     let mut o = Observables::new();
     let mut put = |k: &str, v: Option<f64>| {
@@ -804,6 +807,12 @@ pub fn impact_observables(rec: &ImpactRecord, points: usize) -> Observables {
         put("com_y_peak", Some(tr.com[i][1]));
     }
     put("com_y_min", tr.com.iter().map(|c| c[1]).min_by(f64::total_cmp));
+    if let Some(rc) = &rec.recontact {
+        put("recontacts", Some(f64::from(rc.count)));
+        put("recontact_impulse_x", Some(rc.impulse[0]));
+        put("recontact_impulse_y", Some(rc.impulse[1]));
+        put("t_last_contact", Some(rc.t_last));
+    }
     o
 }
 

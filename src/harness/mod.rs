@@ -126,6 +126,14 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
         "17cc7b02f18d6c5d",
         "before the aspect-ratio check of 2026-12-22: random_rect counts its sides' points in floating      point and rejects a width/height that needs more side points than `n` before converting      (at width = 1e-300 R the integer count wrapped and the allocation overflowed); for every      rectangle the old code built, the counts and every later operation are the same. Checked      by `restitution verify-cache` over every case.",
     ),
+    (
+        "19e92e3b0bd57008",
+        "before `stop.until_quiet` (2026-12-22): a new stop-rule option (default false, left out of the \
+     scene JSON) that continues a run until `stop.after` R/c pass without contact and counts the \
+     later contacts (ImpactRecord::recontact, observables only when the option is set); with \
+     the default the loop takes the same branches and performs the same floating-point \
+     operations (test recontact). Checked by `restitution verify-cache` over every case.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

@@ -87,10 +87,28 @@ pub struct ImpactRecord {
     pub max_energy_error: f64,
     /// Internal (vibrational) energy of the impactor after separation, m c².
     pub internal_energy_after: f64,
+    /// The contacts after the first separation, counted when the stop rule asks
+    /// (`StopRule::until_quiet`), else `None`.
+    #[serde(default)]
+    pub recontact: Option<Recontact>,
     /// The recorded series.
     pub trace: Trace,
     /// Position snapshots (first and last, plus every `snapshot_every` steps), if asked for.
     pub snapshots: Vec<Snapshot>,
+}
+
+/// The contacts that follow the first separation of a run continued with
+/// `StopRule::until_quiet`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Recontact {
+    /// Contact episodes (the wall force going from exactly zero to non-zero) after the first
+    /// separation.
+    pub count: u32,
+    /// ∫ F dt of the wall force on the impactor over those episodes, m c (each step's force
+    /// times its step).
+    pub impulse: [f64; 2],
+    /// The last time the wall force was non-zero, R/c.
+    pub t_last: f64,
 }
 
 /// Runs until separation (or `stop.t_max`) and reduces the impact of body `impactor`.
@@ -148,6 +166,9 @@ pub fn run_impact_observed(
     let (mut ft, mut fm) = (vec![t0], vec![0.0]);
     let mut touched = false;
     let mut t_sep = f64::NAN;
+    // Counted only with `until_quiet`: contacts after the first separation.
+    let mut re = Recontact { count: 0, impulse: [0.0, 0.0], t_last: f64::NAN };
+    let mut in_contact = false;
     let record = |sim: &Sim, trace: &mut Trace, k: &BodyKinematics| {
         trace.t.push(sim.state.t);
         trace.com.push(k.com);
@@ -156,6 +177,7 @@ pub fn run_impact_observed(
     };
     record(sim, &mut trace, &k0);
     loop {
+        let t_prev = sim.state.t;
         sim.advance()?;
         if sim.step % OBSERVE_EVERY == 0 {
             observe(sim);
@@ -173,13 +195,27 @@ pub fn run_impact_observed(
         }
         if fmag > 0.0 {
             touched = true;
-        } else if touched && t_sep.is_nan() && stop.at_separation {
-            let k = kin(sim);
-            if k.v_com[1] > 0.0 {
-                t_sep = sim.state.t;
+            if stop.until_quiet {
+                if !t_sep.is_nan() {
+                    re.count += u32::from(!in_contact);
+                    let h = sim.state.t - t_prev;
+                    re.impulse[0] += f[0] * h;
+                    re.impulse[1] += f[1] * h;
+                }
+                in_contact = true;
+                re.t_last = sim.state.t;
+            }
+        } else {
+            in_contact = false;
+            if touched && t_sep.is_nan() && stop.at_separation {
+                let k = kin(sim);
+                if k.v_com[1] > 0.0 {
+                    t_sep = sim.state.t;
+                }
             }
         }
-        let done_sep = !t_sep.is_nan() && sim.state.t >= t_sep + stop.after;
+        let quiet_from = if stop.until_quiet { re.t_last } else { t_sep };
+        let done_sep = !t_sep.is_nan() && sim.state.t >= quiet_from + stop.after;
         if done_sep || sim.state.t >= t0 + stop.t_max {
             break;
         }
@@ -243,6 +279,7 @@ pub fn run_impact_observed(
         energy_end,
         max_energy_error: sim.max_energy_error,
         internal_energy_after: split.internal(elastic),
+        recontact: stop.until_quiet.then_some(re),
         trace,
         snapshots,
     })

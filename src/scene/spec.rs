@@ -305,6 +305,13 @@ pub struct StopRule {
     /// Keep running this long after separation, R/c.
     #[serde(default)]
     pub after: f64,
+    /// With `after`: keep running until `after` R/c have passed with no contact force at all
+    /// (every later contact restarts the clock), and count the contacts after the first
+    /// separation and their impulse (`ImpactRecord::recontact`). Default `false`: the run ends
+    /// `after` R/c after the first separation, and nothing is counted (left out of the scene
+    /// JSON, so earlier jobs keep their cache keys).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub until_quiet: bool,
 }
 
 fn yes() -> bool {
@@ -480,6 +487,15 @@ impl SceneSpec {
                 num(self.stop.t_max)
             )
         })?;
+        check(
+            "stop.until_quiet",
+            !self.stop.until_quiet || (self.stop.after > 0.0 && self.stop.at_separation),
+            || {
+                "needs stop.after > 0 and stop.at_separation = true (it counts the contacts within `after` of the \
+             last one, after the first separation)"
+                    .into()
+            },
+        )?;
         check("checks.energy_bound", self.checks.energy_bound > 0.0, || {
             format!("must be positive (∞ = no bound), got {}", num(self.checks.energy_bound))
         })?;
