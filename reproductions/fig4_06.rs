@@ -154,8 +154,6 @@ fn variants(cfg: &RunConfig) -> Vec<Variant> {
     }
 }
 
-use crate::harness::bootstrap::sd;
-
 fn variant_scene(prefix: &str, tan: f64, seed: u64) -> crate::scene::spec::SceneSpec {
     match prefix {
         "smooth" => ch4::scene(tan, ch4::POINTS, 0.0, seed),
@@ -335,18 +333,10 @@ impl Reproduction for Case {
         let large = beta("n6400", "beta N=6400");
         let large_cot =
             |s: &Series| -> Vec<f64> { s.points.iter().map(|p| p.x).filter(|x| *x >= ch4::E_RANGE.0).collect() };
-        // The spread of the mean β over the angles, noise-corrected: v = sd² − ⟨se²⟩, the part of
-        // the variance that the per-angle standard errors do not explain. Reported as √max(0, v)
-        // (harness::bootstrap::noise_corrected); a change between sizes is taken between the
-        // signed roots sign(v)·√|v|, which keep their noise where a spread is unresolved (both
-        // floored to 0 would make a "change" of exactly 0 with no error).
-        let spread_v = |s: &Series, angles: &[f64]| -> Option<f64> {
-            let pts: Vec<&Point> = s.points.iter().filter(|p| angles.contains(&p.x)).collect();
-            let m: Vec<f64> = pts.iter().map(|p| p.mean).collect();
-            let se: Vec<f64> = pts.iter().filter_map(|p| p.se).collect();
-            sd(&m).map(|sd| crate::harness::bootstrap::excess_variance(sd, &se))
-        };
-        let spread = |s: &Series, angles: &[f64]| spread_v(s, angles).map(|v| v.signum() * v.abs().sqrt());
+        // The noise-corrected spread (`shared::ch4::spread_excess`): reported as √max(0, v); a
+        // change between sizes is taken between the signed roots (`shared::ch4::spread_signed`).
+        let spread_v = ch4::spread_excess;
+        let spread = ch4::spread_signed;
         let mut flat = vec![];
         for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main), (LARGE_POINTS, &large)] {
             if let Some(sd) = spread_v(s, &large_cot(s)).map(|v| v.max(0.0).sqrt()) {

@@ -30,6 +30,7 @@ pub mod fig6_03;
 pub mod sens_ch4;
 pub mod sens_ch5;
 mod shared;
+pub mod size_ch4;
 /// Every measured economy (`shared/economies.rs`), for REPORT.md.
 pub use shared::economies::ECONOMIES;
 pub mod stability_dt;
@@ -67,6 +68,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &fig6_03::Case,
         &sens_ch4::Case,
         &sens_ch5::Case,
+        &size_ch4::Case,
         &stability_dt::Case,
         &wp_model_a::Case,
         &wp_model_b::Case,

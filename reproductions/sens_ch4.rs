@@ -31,6 +31,16 @@
 //! cell. `present` switches 1, 2, 3, 4, 6 and 8 together (every cell of Figs 4.5–4.7's
 //! committed runs): with `lit` it brackets the whole change.
 //!
+//! **Choice 5, the end of a run.** `continued` is `lit` and `present_continued` is `present`
+//! with every run continued until [`QUIET`] = 10 R/c (≈ 2 flexural periods of the wall) have
+//! passed without any contact force (`stop.until_quiet`), so that a second touch of the spinning
+//! disk on the still-vibrating wall enters e and β; their Δ are taken from `lit` and `present`
+//! on the same samples. Each reports how many impacts touch again
+//! (`recontact_fraction_<cell>`) and the later contacts' normal impulse as a fraction of the
+//! first's (`recontact_impulse_ratio_<cell>`). The reading is unchanged: the text's "before and
+//! after collision" is the first contact's (`shared::ch4`, choice 5); this measures what that
+//! leaves out.
+//!
 //! **Samples (common random numbers).** Sample s has seed `lattice_seed(s)`; a fixed-lattice
 //! cell uses lattice s mod 5 ([`FIXED_LATTICES`], scene seed `lattice_seed(500 + k)`) and draws
 //! the disk's roughness from the sample's seed, and every cell uses the same samples, so the
@@ -49,8 +59,8 @@
 //!
 //! **Fidelities.** quick: `lit`, `fA` and `fD`, at cot γ = 0.5, 2, 5, 3 samples (27
 //! impacts, ≈ 33 s of CPU on 2026-12-22's machine): a check that the plan runs and the
-//! reduction is whole; its effects are not resolved. full: 21 cells × 8 angles (cot γ = 0.25,
-//! 0.5, 1, 2, 3.33, 5, 6.67, 10, the grid the text's fit ranges need) × 32 samples (5376
+//! reduction is whole; its effects are not resolved. full: 23 cells × 8 angles (cot γ = 0.25,
+//! 0.5, 1, 2, 3.33, 5, 6.67, 10, the grid the text's fit ranges need) × 32 samples (5888
 //! impacts; 1.1–1.4 s of CPU each on 2026-12-22's machine, on which `restitution bench` ran
 //! 2.8× slower than the 0.43 s anchor's). 32, not the text's 100: the per-impact β at cot γ ≥
 //! 2.5 scatters by ≈ 1–5 (the normal impact's spin over v_t = 0.01–0.03 c), so even 100 samples
@@ -61,7 +71,7 @@
 //!
 //! **Reference data:** `reference-data/sens_ch4.json`.
 
-use super::shared::ch4;
+use super::shared::ch4::{self, paired, quantities, Quantities};
 use super::shared::factorial::{self, cell_name, contrasts, describe, effect, subsets, Factor};
 use crate::forces::SpringEnds;
 use crate::harness::{
@@ -82,7 +92,7 @@ pub const FIXED_LATTICES: u64 = 5;
 const LATTICE_BASE: u64 = 500;
 /// tan γ at full fidelity: cot γ = 0.25, 0.5, 1, 2 (the sliding branch) and 3.33, 5, 6.67, 10
 /// (the plateau).
-const TANS_FULL: [f64; 8] = [4.0, 2.0, 1.0, 0.5, 0.3, 0.2, 0.15, 0.1];
+pub const TANS_FULL: [f64; 8] = [4.0, 2.0, 1.0, 0.5, 0.3, 0.2, 0.15, 0.1];
 /// tan γ at quick fidelity: cot γ = 0.5, 2, 5.
 const TANS_QUICK: [f64; 3] = [2.0, 0.5, 0.2];
 /// The dissertation's values (Ch. 4.3): e, β0, μ0.
@@ -95,12 +105,19 @@ pub const FACTORS: [Factor; 4] = [
     ('D', "wall: k in its own bond length (7)"),
 ];
 
-/// A cell: a label prefix, what it changes from the literal reading, and the reading.
+/// A cell: a label prefix, what it changes from its base cell, the reading, whether the
+/// run is continued past the first separation (choice 5), and the cell its Δ is taken from.
 struct Cell {
     name: String,
     what: String,
     reading: SurfaceReading,
+    continued: bool,
+    base: &'static str,
 }
+
+/// How long a continued run goes on without any contact force before it stops, R/c (≈ 2 flexural
+/// periods of the wall, ≈ 5 R/c each: the wall is as massive as the disk and has a free bottom).
+pub const QUIET: f64 = 10.0;
 
 /// The literal reading with the factors `on` (letters of [`FACTORS`]) switched.
 fn factorial(on: &str) -> SurfaceReading {
@@ -122,8 +139,20 @@ fn factorial(on: &str) -> SurfaceReading {
 
 fn cells(fidelity: Fidelity) -> Vec<Cell> {
     let lit = SurfaceReading::literal_ch4(0);
-    let fac = |on: &str| Cell { name: cell_name(on), what: describe(on, &FACTORS), reading: factorial(on) };
-    let one = |name: &str, what: &str, reading| Cell { name: name.into(), what: what.into(), reading };
+    let fac = |on: &str| Cell {
+        name: cell_name(on),
+        what: describe(on, &FACTORS),
+        reading: factorial(on),
+        continued: false,
+        base: "lit",
+    };
+    let one = |name: &str, what: &str, reading| Cell {
+        name: name.into(),
+        what: what.into(),
+        reading,
+        continued: false,
+        base: "lit",
+    };
     match fidelity {
         Fidelity::Quick => ["", "A", "D"].into_iter().map(fac).collect(),
         Fidelity::Full => {
@@ -149,6 +178,12 @@ fn cells(fidelity: Fidelity) -> Vec<Cell> {
                 SurfaceReading { ends: SpringEnds::Vertex, ..lit },
             ));
             v.push(one("present", "present reading (1+2+3+4+6+8)", SurfaceReading::PRESENT));
+            v.push(Cell { continued: true, ..one("continued", "5: run continued until 10 R/c without contact", lit) });
+            v.push(Cell {
+                continued: true,
+                base: "present",
+                ..one("present_continued", "5 on the present reading (Δ from present)", SurfaceReading::PRESENT)
+            });
             v
         }
     }
@@ -174,61 +209,11 @@ fn run(cfg: &RunConfig, c: &Cell, tan: f64, s: u64) -> RunSpec {
         reading.fixed_lattice = Some(ch4::seed(cfg, LATTICE_BASE + s % FIXED_LATTICES));
     }
     reading.apply(&mut scene, ch4::seed(cfg, s));
+    if c.continued {
+        scene.stop.after = QUIET;
+        scene.stop.until_quiet = true;
+    }
     ch4::run(&c.name, tan, s, scene)
-}
-
-/// The four quantities of one set of runs of one prefix.
-#[derive(Clone, Debug, Default)]
-struct Quantities {
-    e_plateau: Option<f64>,
-    beta0_plateau: Option<f64>,
-    beta0_fit: Option<f64>,
-    mu0_slope: Option<f64>,
-    /// Why Walton's fit failed, if it did.
-    fit_error: Option<String>,
-}
-
-impl Quantities {
-    fn get(&self, q: &str) -> Option<f64> {
-        match q {
-            "e_plateau" => self.e_plateau,
-            "beta0_plateau" => self.beta0_plateau,
-            "beta0_fit" => self.beta0_fit,
-            "mu0_slope" => self.mu0_slope,
-            _ => None,
-        }
-    }
-}
-
-/// The quantities of the runs `prefix` among `runs`.
-fn quantities(runs: &[RunResult], prefix: &str) -> Quantities {
-    let beta = ch4::series(runs, prefix, "beta", prefix, "β");
-    let far: Vec<f64> = ch4::samples_of(runs, prefix, "beta")
-        .into_iter()
-        .filter(|(c, _)| *c >= ch4::E_RANGE.0 - 1e-9)
-        .map(|(_, b)| b)
-        .collect();
-    let mut q = Quantities {
-        e_plateau: ch4::e_plateau(runs, prefix).map(|p| p.mean),
-        beta0_plateau: (!far.is_empty()).then(|| far.iter().sum::<f64>() / far.len() as f64),
-        ..Default::default()
-    };
-    match ch4::walton_fit(runs, prefix, &beta) {
-        Ok(w) => {
-            q.mu0_slope = ch4::slope_mu0(&beta, w.e, w.k).map(|m| m.0);
-            match w.fit {
-                Ok(f) => q.beta0_fit = Some(f.params[1].value),
-                Err(err) => q.fit_error = Some(err),
-            }
-        }
-        Err(err) => q.fit_error = Some(err),
-    }
-    q
-}
-
-/// The runs of `a` and `b` at the (angle, sample) pairs completed in both.
-fn paired(runs: &[RunResult], a: &str, b: &str) -> Vec<RunResult> {
-    factorial::paired(runs, ch4::is, |r| (r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64), a, b)
 }
 
 impl Reproduction for Case {
@@ -302,8 +287,8 @@ impl Reproduction for Case {
         // Paired effects: Δ = cell − lit on the pairs completed in both.
         let mut delta: BTreeMap<&str, Quantities> = BTreeMap::new();
         for c in cells.iter().filter(|c| c.name != "lit") {
-            let both = paired(runs, &c.name, "lit");
-            let (a, b) = (quantities(&both, &c.name), quantities(&both, "lit"));
+            let both = paired(runs, &c.name, c.base);
+            let (a, b) = (quantities(&both, &c.name), quantities(&both, c.base));
             let d = |x: Option<f64>, y: Option<f64>| Some(x? - y?);
             delta.insert(
                 &c.name,
@@ -351,7 +336,7 @@ impl Reproduction for Case {
             // more factors are in the values (`d_<quantity>_<cell>`) and the notes.
             let mut bars: Vec<Bar> = cells
                 .iter()
-                .filter(|c| c.name != "lit" && !(c.name.starts_with('f') && c.name.len() > 2))
+                .filter(|c| c.base == "lit" && c.name != "lit" && !(c.name.starts_with('f') && c.name.len() > 2))
                 .filter_map(|c| {
                     delta[c.name.as_str()].get(q).map(|v| Bar { label: c.what.clone(), value: v, se: None })
                 })
@@ -385,6 +370,42 @@ impl Reproduction for Case {
                 mine.len()
             ));
             out.series.push(ch4::series(runs, &c.name, "beta", &c.name, "β"));
+        }
+        // Second contacts of the continued cells: how often, and how large against the first.
+        for c in cells.iter().filter(|c| c.continued) {
+            let done: Vec<&RunResult> = runs.iter().filter(|r| ch4::is(r, &c.name) && r.result.is_ok()).collect();
+            if done.is_empty() {
+                continue;
+            }
+            let n = done.len() as f64;
+            let with = done.iter().filter(|r| r.get("recontacts").is_some_and(|k| k > 0.0)).count() as f64;
+            // The second contacts' normal impulse as a fraction of the first contact's.
+            let ratio: Vec<f64> = done
+                .iter()
+                .filter_map(|r| {
+                    let (total, re) = (r.get("impulse_y")?, r.get("recontact_impulse_y")?);
+                    (total - re != 0.0).then(|| re / (total - re))
+                })
+                .collect();
+            let mean_ratio = ratio.iter().sum::<f64>() / ratio.len().max(1) as f64;
+            let max_ratio = ratio.iter().copied().fold(0.0, f64::max);
+            // A run whose last contact is within QUIET of its end stopped at t_max, not quiet.
+            let unquiet = done
+                .iter()
+                .filter(|r| match (r.get("t_last_contact"), r.get("t_separation")) {
+                    (Some(last), Some(_)) => r.get("steps").is_some_and(|st| st * ch4::DT < last + QUIET - 1e-6),
+                    _ => false,
+                })
+                .count();
+            out.values.insert(format!("recontact_fraction_{}", c.name), with / n);
+            out.values.insert(format!("recontact_impulse_ratio_{}", c.name), mean_ratio);
+            out.notes.push(format!(
+                "{} (continued until {QUIET} R/c without contact): {with} of {n} completed impacts touch the wall \
+                 again after the first separation; the later contacts' normal impulse is {mean_ratio:.2e} of the \
+                 first contact's on average (largest {max_ratio:.2e}); {unquiet} runs reached t_max before {QUIET} \
+                 quiet R/c.",
+                c.name
+            ));
         }
         if failed_total == runs.len() {
             return Err(fail("every run failed".into()));

@@ -29,9 +29,9 @@
 //!
 //! **Fidelities.** quick: `lit` and `fA` on the soft wall at Ψ₁ = 1 and 6, 2 samples (8 impacts):
 //! a check that the plan builds, runs and reduces; nothing is resolved. full: 10 cells × 2 walls ×
-//! Ψ₁ = 1, 3, 4.5, 6, 10 × 8 samples (800 impacts; ≈ 1.5 s of CPU on the soft wall, fig5_02's
-//! cache, and ≈ 5× that on the hard wall's 5× smaller step): raise `--samples` as the cache
-//! allows.
+//! Ψ₁ = 1, 3, 4.5, 6, 10 × 8 samples (800 impacts; 2.8 s of CPU an impact on the soft wall and
+//! 4.4 s on the hard wall, measured on 2026-12-22: ≈ 48 min on two cores): raise `--samples`
+//! as the cache allows.
 //!
 //! **Reference data:** `reference-data/sens_ch5.json`.
 
@@ -210,11 +210,12 @@ impl Reproduction for Case {
     }
 
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        // fig5_02's cache: 1.48 s an impact on the soft wall; the hard wall's step is √24.3 ≈ 4.9×
-        // smaller (shared::ch5::STIFF_DT), its contact ≈ 3× shorter: ≈ 2.5 s, an estimate.
+        // Measured on this case's first 268 full runs (2026-12-22, one thread beside another
+        // job): 2.8 s an impact on the soft wall, 4.4 s on the hard wall (its step is ≈ 4.9×
+        // smaller, shared::ch5::STIFF_DT, its contact ≈ 3× shorter).
         let cfg = RunConfig::new(Fidelity::Full);
         let n = (cells(Fidelity::Full).len() * PSI1_FULL.len()) as f64 * samples(&cfg) as f64;
-        Some(n * (1.48 + 2.5))
+        Some(n * (2.8 + 4.4))
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {

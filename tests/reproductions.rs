@@ -47,6 +47,7 @@ cases!(
     fig6_03,
     sens_ch4,
     sens_ch5,
+    size_ch4,
     stability_dt,
     wp_model_a,
     wp_model_b,

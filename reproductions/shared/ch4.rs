@@ -73,7 +73,8 @@
 //! 5. **The end of a run.** Notation (L78): "t_f time when restitution period terminates";
 //!    §4 (L603): e and β from the velocities "before and after collision". Nothing on second
 //!    contacts. *Literal:* the first end of contact, as now (`stop.after` = 0); second
-//!    contacts are a diagnostic to count (a run continued 10 R/c), not part of the reading.
+//!    contacts are a diagnostic to count (a run continued until 10 R/c pass without contact,
+//!    `stop.until_quiet`: `sens_ch4`'s `continued` cells), not part of the reading.
 //! 6. **The ensemble.** §4.1 (L616): "All of the data presented in this chapter are obtained
 //!    from the average of 100 samples in random numbers to make the roughness of the disk";
 //!    §4.3 (L659): "we prepare 100 samples of disk as the initial condition by using 100 sets
@@ -337,4 +338,80 @@ pub fn slope_mu0(s: &Series, e: f64, k: f64) -> Option<(f64, f64)> {
     let chi2: f64 = ws.iter().zip(&x).zip(&y).map(|((w, x), y)| w * (y - mu * x).powi(2)).sum();
     let birge = (chi2 / (pts.len() - 1) as f64).sqrt().max(1.0);
     Some((mu, birge / sxx.sqrt()))
+}
+
+/// The four quantities of the sensitivity studies for the runs of one label prefix: the
+/// estimators of Figs 4.5–4.6 (module doc, choice 9).
+#[derive(Clone, Debug, Default)]
+pub struct Quantities {
+    /// Each sample's mean e on [`E_RANGE`], then the mean ([`e_plateau`]).
+    pub e_plateau: Option<f64>,
+    /// The mean β over cot γ ≥ 2.5.
+    pub beta0_plateau: Option<f64>,
+    /// β0 of Walton's Eq 4.3 ([`walton_fit`]).
+    pub beta0_fit: Option<f64>,
+    /// μ0 from the sliding branch ([`slope_mu0`]).
+    pub mu0_slope: Option<f64>,
+    /// Why Walton's fit failed, if it did.
+    pub fit_error: Option<String>,
+}
+
+impl Quantities {
+    /// The quantity named `q` (`e_plateau`, `beta0_plateau`, `beta0_fit`, `mu0_slope`).
+    pub fn get(&self, q: &str) -> Option<f64> {
+        match q {
+            "e_plateau" => self.e_plateau,
+            "beta0_plateau" => self.beta0_plateau,
+            "beta0_fit" => self.beta0_fit,
+            "mu0_slope" => self.mu0_slope,
+            _ => None,
+        }
+    }
+}
+
+/// The quantities of the runs `prefix` among `runs`.
+pub fn quantities(runs: &[RunResult], prefix: &str) -> Quantities {
+    let beta = series(runs, prefix, "beta", prefix, "β");
+    let far: Vec<f64> =
+        samples_of(runs, prefix, "beta").into_iter().filter(|(c, _)| *c >= E_RANGE.0 - 1e-9).map(|(_, b)| b).collect();
+    let mut q = Quantities {
+        e_plateau: e_plateau(runs, prefix).map(|p| p.mean),
+        beta0_plateau: (!far.is_empty()).then(|| far.iter().sum::<f64>() / far.len() as f64),
+        ..Default::default()
+    };
+    match walton_fit(runs, prefix, &beta) {
+        Ok(w) => {
+            q.mu0_slope = slope_mu0(&beta, w.e, w.k).map(|m| m.0);
+            match w.fit {
+                Ok(f) => q.beta0_fit = Some(f.params[1].value),
+                Err(err) => q.fit_error = Some(err),
+            }
+        }
+        Err(err) => q.fit_error = Some(err),
+    }
+    q
+}
+
+/// The runs of series `a` and `b` at the (angle, sample) pairs completed in both (paired
+/// effects, `shared::factorial::paired`).
+pub fn paired(runs: &[RunResult], a: &str, b: &str) -> Vec<RunResult> {
+    super::factorial::paired(runs, is, |r| (r.spec.coord("tan").to_bits(), r.spec.coord("sample") as u64), a, b)
+}
+
+/// The spread of the per-angle mean β of `s` over the angles `angles` (cot γ), noise-corrected:
+/// v = sd² − ⟨se²⟩, the part of the variance between the angles' means that their standard
+/// errors do not explain (`harness::bootstrap::excess_variance`). Ch. 4.4's "flattened" made
+/// operational (fig4_06, `beta_flattens_with_n`).
+pub fn spread_excess(s: &Series, angles: &[f64]) -> Option<f64> {
+    let pts: Vec<&Point> = s.points.iter().filter(|p| angles.contains(&p.x)).collect();
+    let m: Vec<f64> = pts.iter().map(|p| p.mean).collect();
+    let se: Vec<f64> = pts.iter().filter_map(|p| p.se).collect();
+    crate::harness::bootstrap::sd(&m).map(|sd| crate::harness::bootstrap::excess_variance(sd, &se))
+}
+
+/// [`spread_excess`] as a signed root sign(v)·√|v|: a change between two spreads is taken between
+/// these, which keep their noise where a spread is unresolved (both floored to 0 would make a
+/// "change" of exactly 0 with no error).
+pub fn spread_signed(s: &Series, angles: &[f64]) -> Option<f64> {
+    spread_excess(s, angles).map(|v| v.signum() * v.abs().sqrt())
 }
