@@ -43,6 +43,13 @@
 //! velocity Verlet (`shared::ch4`'s economy): ≈ 26 s, shared with Figs 4.6 and 4.7); full: 14
 //! angles × 100 samples (1400 impacts, ≈ 10 min of CPU) and the same again with polar sampling.
 //!
+//! **Literal reading (full fidelity, a variant).** The series `lit` (`shared::ch4::literal_plan`:
+//! `SurfaceReading::literal_ch4`, the reading the text's words support, at the 14 angles × 100
+//! samples, fixed lattices s mod 5) is run beside the present reading's and reported as
+//! `e_plateau_lit`, with its series; the entries still judge the present reading's main series, and
+//! become the literal one's once Figs 4.5–4.7 and Ch. 5 move to that reading together. The
+//! values' se are `sens_ch4`'s (its `lit` cell shares these runs at 8 angles × 32 samples).
+//!
 //! **Reference data:** `reference-data/fig4_05.json`.
 
 use super::shared::ch4::{self as ch4, MAIN};
@@ -78,6 +85,7 @@ impl Reproduction for Case {
         if cfg.fidelity == Fidelity::Quick {
             return runs;
         }
+        runs.extend(ch4::literal_plan(cfg));
         for &t in &ch4::tans(Fidelity::Full) {
             for s in 0..ch4::samples(cfg) {
                 let mut scene = ch4::scene(t, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
@@ -101,11 +109,15 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "cot γ".into(),
                 y_label: "normal restitution e".into(),
-                series: vec!["e rough".into()],
+                series: vec!["e rough".into(), "e literal".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
+        // The literal reading's series (full only) apart: the values below are the present reading's.
+        let (lit, rest) = ch4::split_literal(runs);
+        let runs = &rest[..];
+        ch4::literal_values(&mut out, &lit, "e", "e literal");
         let e = ch4::series(runs, MAIN, "e", "e rough", "e");
         let plateau = ch4::e_plateau(runs, MAIN).ok_or_else(|| fail("no run at 2.5 ≤ cot γ ≤ 6".into()))?;
         out.values.insert("e_plateau".into(), plateau.mean);

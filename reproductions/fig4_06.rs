@@ -71,6 +71,13 @@
 //! same step under the printed rule and all complete under `FoldRule::Facing` (e = 0.43–0.61).
 //! The series keeps the printed rule, as the 1600-point series does.
 //!
+//! **Literal reading (full fidelity, a variant).** The series `lit` (`shared::ch4::literal_plan`:
+//! `SurfaceReading::literal_ch4`, the reading the text's words support, at the 14 angles × 100
+//! samples, fixed lattices s mod 5) is run beside the present reading's and reported as
+//! `e_plateau_lit`, `beta0_plateau_lit`, `beta0_fit_lit` (Walton, Eq 4.3) and `mu0_slope_lit`, with its series; the entries still judge the present reading's main series, and
+//! become the literal one's once Figs 4.5–4.7 and Ch. 5 move to that reading together. The
+//! values' se are `sens_ch4`'s (its `lit` cell shares these runs at 8 angles × 32 samples).
+//!
 //! **Reference data:** `reference-data/fig4_06.json`.
 
 use super::shared::ch4::{self as ch4, MAIN};
@@ -221,6 +228,9 @@ impl Reproduction for Case {
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let mut runs = ch4::main_plan(cfg);
+        if cfg.fidelity == Fidelity::Full {
+            runs.extend(ch4::literal_plan(cfg));
+        }
         for v in variants(cfg) {
             for &t in &v.tans {
                 for s in 0..v.samples {
@@ -257,11 +267,16 @@ impl Reproduction for Case {
                     "beta N=6400".into(),
                     "beta square nu=0.1".into(),
                     "beta square nu=0.3".into(),
+                    "beta literal".into(),
                 ],
                 ..Default::default()
             },
             ..Default::default()
         };
+        // The literal reading's series (full only) apart: the values below are the present reading's.
+        let (lit, rest) = ch4::split_literal(runs);
+        let runs = &rest[..];
+        ch4::literal_values(&mut out, &lit, "beta", "beta literal");
         let beta = |prefix: &str, name: &str| ch4::series(runs, prefix, "beta", name, "β");
         let main = beta(MAIN, "beta rough");
         let w = ch4::walton_fit(runs, MAIN, &main).map_err(fail)?;

@@ -42,7 +42,7 @@
 //! leaves out.
 //!
 //! **Samples (common random numbers).** Sample s has seed `lattice_seed(s)`; a fixed-lattice
-//! cell uses lattice s mod 5 ([`FIXED_LATTICES`], scene seed `lattice_seed(500 + k)`) and draws
+//! cell uses lattice s mod 5 (`shared::ch4::scene_read`, scene seed `lattice_seed(500 + k)`) and draws
 //! the disk's roughness from the sample's seed, and every cell uses the same samples, so the
 //! effects are paired. An effect Δ = cell − `lit` is computed on the (angle, sample) pairs that
 //! completed in both cells. Its standard error is the harness's bootstrap over the samples,
@@ -84,12 +84,7 @@ use std::collections::BTreeMap;
 /// The case.
 pub struct Case;
 
-/// Fixed lattices of the fixed-lattice readings (Ch. 4 shows one; at least 5 give the
-/// between-lattice spread).
-pub const FIXED_LATTICES: u64 = 5;
-/// Sample index whose seed is fixed lattice 0's (`lattice_seed(500 + k)`, as the probe
-/// `examples/ch4_readings.rs`).
-const LATTICE_BASE: u64 = 500;
+pub use ch4::FIXED_LATTICES;
 /// tan γ at full fidelity: cot γ = 0.25, 0.5, 1, 2 (the sliding branch) and 3.33, 5, 6.67, 10
 /// (the plateau).
 pub const TANS_FULL: [f64; 8] = [4.0, 2.0, 1.0, 0.5, 0.3, 0.2, 0.15, 0.1];
@@ -203,12 +198,7 @@ fn samples(cfg: &RunConfig) -> u64 {
 
 /// The runs of cell `c` at sample `s`, angle `tan`.
 fn run(cfg: &RunConfig, c: &Cell, tan: f64, s: u64) -> RunSpec {
-    let mut scene = ch4::scene(tan, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
-    let mut reading = c.reading;
-    if reading.fixed_lattice.is_some() {
-        reading.fixed_lattice = Some(ch4::seed(cfg, LATTICE_BASE + s % FIXED_LATTICES));
-    }
-    reading.apply(&mut scene, ch4::seed(cfg, s));
+    let mut scene = ch4::scene_read(cfg, &c.reading, tan, s);
     if c.continued {
         scene.stop.after = QUIET;
         scene.stop.until_quiet = true;

@@ -169,6 +169,44 @@ pub fn scene(tan: f64, points: usize, delta: f64, seed: u64) -> SceneSpec {
     s
 }
 
+/// Fixed lattices of the fixed-lattice readings (Ch. 4 shows one; at least 5 give the
+/// between-lattice spread).
+pub const FIXED_LATTICES: u64 = 5;
+/// Sample index whose seed is fixed lattice 0's (`lattice_seed(500 + k)`, as the probe
+/// `examples/ch4_readings.rs`).
+const LATTICE_BASE: u64 = 500;
+
+/// The Ch. 4 scene of sample `s` at `tan` under `reading`: [`scene`] with the sample's seed, the
+/// reading applied; a fixed-lattice reading uses lattice s mod [`FIXED_LATTICES`] (scene seed
+/// `lattice_seed(500 + k)`) and draws the disk's roughness from the sample's seed.
+pub fn scene_read(cfg: &RunConfig, reading: &presets::SurfaceReading, tan: f64, s: u64) -> SceneSpec {
+    let mut scene = scene(tan, POINTS, DELTA, seed(cfg, s));
+    let mut reading = *reading;
+    if reading.fixed_lattice.is_some() {
+        reading.fixed_lattice = Some(seed(cfg, LATTICE_BASE + s % FIXED_LATTICES));
+    }
+    reading.apply(&mut scene, seed(cfg, s));
+    scene
+}
+
+/// Label prefix of the literal reading's series (`presets::SurfaceReading::literal_ch4`; the
+/// `lit` cell of `sens_ch4`, whose runs it shares).
+pub const LITERAL: &str = "lit";
+
+/// The literal reading's series at every angle of [`tans`] × [`samples`]: Figs 4.5–4.7 on the
+/// reading the text's words support ("Readings of the text" above), run at full fidelity as
+/// a variant of the present reading's main series.
+pub fn literal_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+    let reading = presets::SurfaceReading::literal_ch4(0);
+    let mut runs = vec![];
+    for &t in &tans(cfg.fidelity) {
+        for s in 0..samples(cfg) {
+            runs.push(run(LITERAL, t, s, scene_read(cfg, &reading, t, s)));
+        }
+    }
+    runs
+}
+
 /// A run of `scene` labelled `{prefix}_t{tan}_s{s}`, with coordinates tan, cot, sample and
 /// the start x0 (to locate the contact on the wall).
 pub fn run(prefix: &str, tan: f64, s: u64, scene: SceneSpec) -> RunSpec {
@@ -414,4 +452,38 @@ pub fn spread_excess(s: &Series, angles: &[f64]) -> Option<f64> {
 /// "change" of exactly 0 with no error).
 pub fn spread_signed(s: &Series, angles: &[f64]) -> Option<f64> {
     spread_excess(s, angles).map(|v| v.signum() * v.abs().sqrt())
+}
+
+/// The runs of the literal series ([`LITERAL`]) and the others, apart: a figure computes its
+/// present-reading values from the others exactly as before the literal series was added.
+pub fn split_literal(runs: &[RunResult]) -> (Vec<RunResult>, Vec<RunResult>) {
+    runs.iter().cloned().partition(|r| is(r, LITERAL))
+}
+
+/// The literal series' quantities as values `<quantity>_lit` of `out`, with a note; its β or e
+/// series (`obs`) joins the figure's series as `name`. Nothing when the series has no run
+/// (quick fidelity).
+pub fn literal_values(out: &mut crate::harness::Outcome, lit: &[RunResult], obs: &str, name: &str) {
+    if lit.is_empty() {
+        return;
+    }
+    let q = quantities(lit, LITERAL);
+    let f = |v: Option<f64>| v.map_or("−".into(), |v| format!("{v:.3}"));
+    for key in ["e_plateau", "beta0_plateau", "beta0_fit", "mu0_slope"] {
+        if let Some(v) = q.get(key) {
+            out.values.insert(format!("{key}_lit"), v);
+        }
+    }
+    let failed = lit.iter().filter(|r| r.result.is_err()).count();
+    out.notes.push(format!(
+        "Literal reading (`SurfaceReading::literal_ch4`, {} impacts, {failed} failed; its se are in `sens_ch4`, whose \
+         `lit` cell shares these runs): e_plateau {}, beta0_plateau {}, beta0_fit {}{}, mu0_slope {}.",
+        lit.len(),
+        f(q.e_plateau),
+        f(q.beta0_plateau),
+        f(q.beta0_fit),
+        q.fit_error.as_ref().map_or(String::new(), |e| format!(" (Walton's fit failed: {e})")),
+        f(q.mu0_slope),
+    ));
+    out.series.push(series(lit, LITERAL, obs, name, if obs == "e" { "e" } else { "β" }));
 }
