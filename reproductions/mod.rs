@@ -113,6 +113,8 @@ pub const FULL_TIER_COMMITTED: &[&str] = &[
     "fig6_02",
     "fig6_03",
     "sens_ch4",
+    "sens_ch5",
+    "size_ch4",
     "stability_dt",
     "wp_oblique",
     "wp_resolution",

@@ -241,7 +241,8 @@ impl Reproduction for Case {
                     out.values.insert(format!("effect_D_{name}"), a - b);
                 }
             }
-            out.notes.push("Quick: effect_D_* is szD − sz on the 1600-point wall (the wall's cells run at full).".into());
+            out.notes
+                .push("Quick: effect_D_* is szD − sz on the 1600-point wall (the wall's cells run at full).".into());
         }
         for (name, b) in bars {
             out.bars.push(BarChart {

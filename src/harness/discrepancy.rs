@@ -169,7 +169,21 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   +0.30 ± 0.3. The vertex fallback (8) changes nothing on the hull wall (its facets' ends are never \
                   reached: Δ = 0 exactly). The literal reading's mean β rises monotonically from −0.97 (cot γ = 0.25) \
                   to −0.04 ± 0.51 (cot γ = 10) with no plateau; Walton's fit of Eq 4.3 leaves β0 undetermined (singular) \
-                  in 4 of 21 cells (fC, fBC, fD, fBD), whose means stay near −1 or still rise at cot γ = 10. sens_ch5 measures choices 1, 2, 3, 8 for Ch. 5's e > 1.",
+                  in 4 of 21 cells (fC, fBC, fD, fBD), whose means stay near −1 or still rise at cot γ = 10. At the \
+                  dissertation's 100 samples × 14 angles (the literal series of fig4_05/fig4_06, 1400 impacts, none \
+                  failed) the literal reading gives e_plateau 0.682, beta0_plateau −0.86, beta0_fit −0.74, μ0 0.005. \
+                  (5) The end of a run does not matter: continued until 10 R/c pass without contact \
+                  (stop.until_quiet), 17 % of the literal reading's impacts and 31 % of the present reading's touch \
+                  the wall again, with 1.5·10⁻⁴ and 6.4·10⁻⁴ of the first contact's normal impulse on average \
+                  (largest 3.5·10⁻²), and e, β0, μ0 move by at most 0.002. Size (case size_ch4, the disk's and the \
+                  wall's point counts 1600/6400 crossed at l_th fixed, present reading, 16 paired samples): the wall \
+                  carries the rise of β with the point count (main effect of the wall on beta0_plateau +0.41, on \
+                  beta0_fit +0.36, on μ0 +0.068; of the disk −0.26, −0.14, −0.024), and the flattening the text \
+                  attributes to the disk is not resolved (disk effect on the large-cot spread −0.07 ± 0.14). sens_ch5 \
+                  (2³ of A, B, C on the soft and hard walls, Ψ₁ = 1 … 10, 8 samples): the literal reading's largest \
+                  mean e is 0.91 ± 0.08 (soft) and 0.99 ± 0.08 (hard), both inconclusive against e > 1; the chain wall \
+                  with vertex ends (A) carries e > 1 on the hard wall (main effect on e_max +0.90, on the mean e at \
+                  Ψ₁ ≥ 4.5 +0.44) and moves the soft wall's by +0.06.",
         affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {
