@@ -35,6 +35,10 @@
 //!
 //! **Fidelities.** As Figs 4.5/4.6 (the same runs): quick 10 angles × 6 samples, full 14 × 100.
 //!
+//! **Literal reading (full fidelity, a variant).** `shared::ch4::literal_plan`'s series (as
+//! fig4_05/fig4_06) against the dissertation's parameter set: `maw_rms_<region>_lit`, and the
+//! series `beta literal`; the entries judge the present reading's main series.
+//!
 //! **Reference data:** `reference-data/fig4_07.json`.
 
 use super::shared::ch4::{self as ch4, MAIN};
@@ -91,7 +95,11 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        ch4::main_plan(cfg)
+        let mut runs = ch4::main_plan(cfg);
+        if cfg.fidelity == crate::harness::Fidelity::Full {
+            runs.extend(ch4::literal_plan(cfg));
+        }
+        runs
     }
 
     /// Full tier: its runs are its pool's, whose estimate is counted for `fig4_05`.
@@ -104,11 +112,14 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "cot γ".into(),
                 y_label: "tangential restitution β".into(),
-                series: vec!["beta rough".into()],
+                series: vec!["beta rough".into(), "beta literal".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
+        // The literal reading's series (full only) apart: the values below are the present reading's.
+        let (lit, rest) = ch4::split_literal(runs);
+        let runs = &rest[..];
         let main = ch4::series(runs, MAIN, "beta", "beta rough", "β");
         let diss = MawParams::dissertation();
         // The scene's parameters.
@@ -185,6 +196,26 @@ impl Reproduction for Case {
             main.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
             main.points.iter().map(|q| (q.se.unwrap_or(f64::NAN) * 1e3).round() / 1e3).collect::<Vec<_>>()
         ));
+        // The literal reading against the dissertation's parameter set, region by region.
+        if !lit.is_empty() {
+            let l = ch4::series(&lit, ch4::LITERAL, "beta", "beta literal", "β");
+            let r = rms_by_regime(&l, &diss, &diss);
+            for (name, v) in names.iter().zip(r) {
+                if let Some(v) = v {
+                    out.values.insert(format!("maw_rms_{name}_lit"), v);
+                }
+            }
+            let f = |v: Option<f64>| v.map_or("−".into(), |v| format!("{v:.3}"));
+            out.notes.push(format!(
+                "Literal reading (`SurfaceReading::literal_ch4`, {} impacts; the entries judge the present reading): \
+                 noise-corrected rms of (mean β − Maw, dissertation's parameters) small {}, intermediate {}, large {}.",
+                lit.len(),
+                f(r[0]),
+                f(r[1]),
+                f(r[2])
+            ));
+            out.series.push(l);
+        }
         out.series.push(main);
         Ok(out)
     }

@@ -62,6 +62,13 @@
 //! with increasing Ψ₁"), the entry the quick tier can resolve; `stiff_runs_completing`: the
 //! fraction of the stiff sweep's impacts that complete; the peak entries need the full sweep.
 //!
+//! **Literal reading (full fidelity, a variant).** The sweep `lit_soft`
+//! (`shared::ch5::literal_plan`: `SurfaceReading::literal_ch5`, the reading Ch. 5's words
+//! support, at the 12 Ψ₁ × 100 samples) runs beside the present reading's; it is reported as
+//! `e_max_lit`, `psi1_peak_lit` and the series `e literal`, and the entries still judge the
+//! present reading until Chs 4–5 move to the literal reading together. `sens_ch5`'s `lit` cells
+//! share its runs at Ψ₁ = 1, 3, 4.5, 6, 10 × 8 samples.
+//!
 //! **Fidelities.** quick: the bond-length probe (2 failing runs, ≈ 3 s) and the stiff sweep at
 //! `shared::ch5::QUICK_PSI1` = 0.5, 2, 4.5, 10 × 3 lattices (≈ 20 s of CPU); full: the stiff sweep at
 //! `FULL_PSI1` (12 angles) × 100 lattices and the Ch. 5.4
@@ -136,6 +143,7 @@ impl Reproduction for Case {
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let mut runs = c5::stiff_plan(cfg);
+        runs.extend(c5::literal_plan(cfg, ("soft", SOFT)));
         // The bond-length reading's failure, tested at both fidelities.
         runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
         if cfg.fidelity == Fidelity::Full {
@@ -171,11 +179,12 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "Ψ₁ = tan γ".into(),
                 y_label: "e".into(),
-                series: vec!["e stiff".into(), "e stiff beyond the sweep".into()],
+                series: vec!["e stiff".into(), "e stiff beyond the sweep".into(), "e literal".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
+        c5::literal_values(&mut out, runs, "soft");
         for (prefix, what) in [
             (STIFF, "soft wall, |v| = 0.1 c, stiff reading"),
             ("probe", "soft wall, |v| = 0.1 c, bond-length reading (probe)"),

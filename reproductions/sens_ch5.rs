@@ -35,12 +35,12 @@
 //!
 //! **Reference data:** `reference-data/sens_ch5.json`.
 
-use super::shared::ch5::{self, Reading};
+use super::shared::ch5;
 use super::shared::factorial::{self, cell_name, contrasts, describe, effect, subsets, Factor};
 use crate::forces::SpringEnds;
 use crate::harness::{
-    Bar, BarChart, FailureBound, Fidelity, HarnessError, Job, Outcome, PlotSpec, Point, Reproduction, RunConfig,
-    RunResult, RunSpec, Series,
+    Bar, BarChart, FailureBound, Fidelity, HarnessError, Outcome, PlotSpec, Point, Reproduction, RunConfig, RunResult,
+    RunSpec, Series,
 };
 use crate::lattice::{DiskOptions, RectSurface, RoughnessDraw};
 use crate::scene::presets::SurfaceReading;
@@ -139,16 +139,7 @@ fn is(r: &RunResult, prefix: &str) -> bool {
 }
 
 fn run(cfg: &RunConfig, c: &Cell, wall: (&str, f64), psi: f64, k: u64) -> RunSpec {
-    let seed = super::shared::lattice_seed(cfg, k);
-    let scene = ch5::scene_in_read(Reading::Stiff, psi, ch5::SPEED, ch5::POINTS, wall.1, seed, Some(&c.reading));
-    let coords = BTreeMap::from([
-        ("psi1".into(), psi),
-        ("sample".into(), k as f64),
-        ("wall".into(), wall.1),
-        ("speed".into(), ch5::SPEED),
-        ("stiffness".into(), ch5::STIFF_FACTOR),
-    ]);
-    RunSpec { label: format!("{}_p{psi}_s{k}", prefix(&c.name, wall.0)), coords, job: Job::impact(scene) }
+    ch5::run_read(cfg, &prefix(&c.name, wall.0), &c.reading, wall.1, psi, k)
 }
 
 /// (Ψ₁, e) of the completed runs `prefix`.

@@ -177,6 +177,71 @@ pub fn run_in(
     RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
 }
 
+/// One impact of sample `k` at Ψ₁ = `psi` on the wall k_a^(w)/k_a^(d) = `wall` in the stiff
+/// reading with the surface reading `reading` (`presets::oblique_ch5_read`), labelled
+/// `<prefix>_p<Ψ₁>_s<k>` (`sens_ch5`'s cells and the literal sweeps share this).
+pub fn run_read(
+    cfg: &RunConfig,
+    prefix: &str,
+    reading: &presets::SurfaceReading,
+    wall: f64,
+    psi: f64,
+    k: u64,
+) -> RunSpec {
+    let seed = super::lattice_seed(cfg, k);
+    let scene = scene_in_read(Reading::Stiff, psi, SPEED, POINTS, wall, seed, Some(reading));
+    let coords = BTreeMap::from([
+        ("psi1".into(), psi),
+        ("sample".into(), k as f64),
+        ("wall".into(), wall),
+        ("speed".into(), SPEED),
+        ("stiffness".into(), STIFF_FACTOR),
+    ]);
+    RunSpec { label: format!("{prefix}_p{psi}_s{k}"), coords, job: Job::impact(scene) }
+}
+
+/// Label prefix of the literal reading's sweeps (`lit_soft`, `lit_hard`: `sens_ch5`'s `lit`
+/// cells, whose runs they share).
+pub const LITERAL: &str = "lit";
+
+/// The literal reading's sweep (`presets::SurfaceReading::literal_ch5`, "Readings of the text"
+/// above) on wall `(name, k_a^(w)/k_a^(d))`, label prefix `lit_<name>`: [`FULL_PSI1`] × 100
+/// samples at full fidelity, a variant beside the present reading's sweep; nothing at quick.
+pub fn literal_plan(cfg: &RunConfig, wall: (&str, f64)) -> Vec<RunSpec> {
+    if cfg.fidelity == Fidelity::Quick {
+        return vec![];
+    }
+    let reading = presets::SurfaceReading::literal_ch5();
+    let prefix = format!("{LITERAL}_{}", wall.0);
+    let n = super::samples(cfg, 3, 100);
+    FULL_PSI1
+        .iter()
+        .flat_map(|&p| (0..n).map(move |k| (p, k)))
+        .map(|(p, k)| run_read(cfg, &prefix, &reading, wall.1, p, k))
+        .collect()
+}
+
+/// The literal sweep's e against Ψ₁ as the series `e literal` of `out`, with its peak as the
+/// values `e_max_lit` and `psi1_peak_lit` and a note; nothing when it has no run (quick).
+pub fn literal_values(out: &mut crate::harness::Outcome, runs: &[RunResult], wall: &str) {
+    let prefix = format!("{LITERAL}_{wall}");
+    let s = series(runs, &prefix, "e", "e literal");
+    if s.points.is_empty() {
+        return;
+    }
+    let (ok, failed, ..) = tally(runs, &prefix);
+    if let Some((x, e)) = peak(&s) {
+        out.values.insert("e_max_lit".into(), e);
+        out.values.insert("psi1_peak_lit".into(), x);
+        out.notes.push(format!(
+            "Literal reading (`SurfaceReading::literal_ch5`, {ok} impacts completed, {failed} failed; the entries judge \
+             the present reading's sweep): largest mean e {e:.3} at Ψ₁ = {x}; mean e per Ψ₁: {}.",
+            s.points.iter().map(|p| format!("{}: {:.3}", p.x, p.mean)).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    out.series.push(s);
+}
+
 /// Ψ₁ of the quick stiff-reading sweep: enough angles for every reduction of Figs 5.2, 5.4
 /// and 5.7 ([`MIN_ANGLES`], and the 4 parameters' worth of Eq. 5.10's fit): both ends of Fig.
 /// 5.2's rise (full fidelity, 100 lattices: mean e = 0.654 ± 0.004 at 0.5, 0.913 ± 0.011 at 4.5),

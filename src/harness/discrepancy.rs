@@ -183,7 +183,9 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   (2³ of A, B, C on the soft and hard walls, Ψ₁ = 1 … 10, 8 samples): the literal reading's largest \
                   mean e is 0.91 ± 0.08 (soft) and 0.99 ± 0.08 (hard), both inconclusive against e > 1; the chain wall \
                   with vertex ends (A) carries e > 1 on the hard wall (main effect on e_max +0.90, on the mean e at \
-                  Ψ₁ ≥ 4.5 +0.44) and moves the soft wall's by +0.06.",
+                  Ψ₁ ≥ 4.5 +0.44) and moves the soft wall's by +0.06. At the dissertation's 100 samples × 12 Ψ₁ the \
+                  literal soft-wall sweep (fig5_02's e_max_lit, 1200 impacts, none failed) rises monotonically from \
+                  0.62 (Ψ₁ = 0.25) to 0.915 (Ψ₁ = 10): no peak and no e > 1.",
         affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {
