@@ -28,6 +28,10 @@
 //!
 //! **Fidelities.** As `fig5_02` (the same runs).
 //!
+//! **Literal reading (full fidelity, a variant).** The soft-wall sweep of
+//! `shared::ch5::literal_plan` (fig5_02's): its μ peak as `mu_max_lit` and `psi1_at_mu_peak_lit`,
+//! and the series `mu literal`; the entries judge the present reading's sweep.
+//!
 //! **Reference data:** `reference-data/fig5_04.json`.
 
 use super::shared::ch5::{self as c5, SPEED};
@@ -56,7 +60,9 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        c5::stiff_plan(cfg)
+        let mut runs = c5::stiff_plan(cfg);
+        runs.extend(c5::literal_plan(cfg, ("soft", c5::SOFT)));
+        runs
     }
 
     /// Full tier: its runs are its pool's, whose estimate is counted for `fig5_02`.
@@ -68,11 +74,23 @@ impl Reproduction for Case {
             plot: PlotSpec {
                 x_label: "Ψ₁ = tan γ".into(),
                 y_label: "μ".into(),
-                series: vec!["mu stiff".into()],
+                series: vec!["mu stiff".into(), "mu literal".into()],
                 ..Default::default()
             },
             ..Default::default()
         };
+        // The literal reading's sweep (full only; fig5_02 runs it): its μ peak, as values.
+        let lit = c5::series(runs, &format!("{}_soft", c5::LITERAL), "mu", "mu literal");
+        if let Some((x, m)) = c5::peak(&lit) {
+            out.values.insert("mu_max_lit".into(), m);
+            out.values.insert("psi1_at_mu_peak_lit".into(), x);
+            out.notes.push(format!(
+                "Literal reading (`SurfaceReading::literal_ch5`, the sweep of fig5_02's `e_max_lit`; the entries judge \
+                 the present reading): largest mean μ {m:.3} at Ψ₁ = {x}; mean μ per Ψ₁: {}.",
+                lit.points.iter().map(|p| format!("{}: {:.3}", p.x, p.mean)).collect::<Vec<_>>().join(", ")
+            ));
+            out.series.push(lit);
+        }
         let s = match c5::sweep(runs, c5::STIFF) {
             Ok(s) => s,
             Err(why) => {
