@@ -35,7 +35,7 @@
 //!
 //! **Reference data:** `reference-data/sens_ch5.json`.
 
-use super::shared::ch5;
+use super::shared::ch5::{self, Reading};
 use super::shared::factorial::{self, cell_name, contrasts, describe, effect, subsets, Factor};
 use crate::forces::SpringEnds;
 use crate::harness::{
@@ -139,7 +139,15 @@ fn is(r: &RunResult, prefix: &str) -> bool {
 }
 
 fn run(cfg: &RunConfig, c: &Cell, wall: (&str, f64), psi: f64, k: u64) -> RunSpec {
-    ch5::run_read(cfg, &prefix(&c.name, wall.0), &c.reading, wall.1, psi, k)
+    ch5::run_in_read(
+        Reading::Stiff,
+        &prefix(&c.name, wall.0),
+        (wall.1, psi, ch5::SPEED),
+        ch5::POINTS,
+        k,
+        cfg,
+        Some(&c.reading),
+    )
 }
 
 /// (Ψ₁, e) of the completed runs `prefix`.

@@ -46,8 +46,8 @@
 //! **Fidelities.** quick: `sz` and `szD` at cot γ = 3.33 and 10, 2 samples (8 impacts, of which
 //! 4 with the 6400-point disk), where `effect_D_<q>` is szD − sz on the 1600-point wall: a check
 //! that the plan builds, runs and reduces; nothing is resolved. full: the 4 cells × `sens_ch4`'s 8 angles (cot γ = 0.25 … 10) × 16 samples (512
-//! impacts; ≈ 1.3, 3, 3 and 4.5 s of CPU for `sz`, `szD`, `szW`, `szDW` on 2026-12-22's
-//! machine, ≈ 25 min on two cores). Raise `--samples` as the cache allows.
+//! impacts; 1.08, 2.35, 2.69 and 3.51 s of CPU for `sz`, `szD`, `szW`, `szDW`, measured on
+//! 2026-12-22, ≈ 20 min on two cores). Raise `--samples` as the cache allows.
 //!
 //! **Reference data:** `reference-data/size_ch4.json`.
 
@@ -70,9 +70,9 @@ pub const FACTORS: [Factor; 2] = [('D', "disk: 6400 points (1600)"), ('W', "wall
 const LARGE: usize = 6400;
 /// tan γ at quick fidelity: cot γ = 3.33 and 10 (two plateau angles: a spread needs two).
 const TANS_QUICK: [f64; 2] = [0.3, 0.1];
-/// Estimated CPU seconds of one impact per cell at full fidelity (2026-12-22's machine, on which
-/// a 1600 + 1600 impact took 1.1–1.4 s; the others scale with the points stepped).
-const CPU_S: [(&str, f64); 4] = [("sz", 1.3), ("szD", 3.0), ("szW", 3.0), ("szDW", 4.5)];
+/// CPU seconds of one impact per cell at full fidelity: the mean wall time of each cell's 128
+/// cached full runs (2026-12-22, one thread beside a second job).
+const CPU_S: [(&str, f64); 4] = [("sz", 1.08), ("szD", 2.35), ("szW", 2.69), ("szDW", 3.51)];
 /// The quantities reported per cell (`shared::ch4::Quantities` and the spread).
 const QUANTITIES: [&str; 5] = ["e_plateau", "beta0_plateau", "beta0_fit", "mu0_slope", "spread"];
 
@@ -181,8 +181,8 @@ impl Reproduction for Case {
             for &t in tans(cfg.fidelity) {
                 for (s, l) in l_th.iter().enumerate() {
                     let seed = ch4::seed(cfg, s as u64);
-                    // A disk that cannot be built has no l_th; its scene then fails to build
-                    // in every cell alike, and the run reports why.
+                    // A 1600-point disk that cannot be built gives no l_th: every cell of the
+                    // sample then fails alike, on the scene's check of l_th.
                     let l = l.unwrap_or(f64::NAN);
                     out.push(ch4::run(&cell(&on), t, s as u64, scene(&on, t, seed, l)));
                 }

@@ -70,22 +70,6 @@ pub const METHOD: Method = Method::VelocityVerlet;
 /// peak near 6 and the Eq. 5.10 fit the large angles).
 pub const FULL_PSI1: [f64; 12] = [0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0];
 
-/// The Ch. 5.1 scene at Ψ₁ = tan γ with `points` (disk, wall) on a wall `wall` (k_a^(w)/k_a^(d)),
-/// integrated with [`METHOD`], under the surface reading `surface` (`presets::oblique_ch5_read`;
-/// `None`: the readings every case ran before 2026-12-21).
-pub fn scene_read(
-    psi1: f64,
-    speed: f64,
-    points: (usize, usize),
-    wall: f64,
-    seed: u64,
-    surface: Option<&presets::SurfaceReading>,
-) -> crate::scene::spec::SceneSpec {
-    let mut scene = presets::oblique_ch5_read(psi1.atan(), speed, points.0, points.1, wall, ROUGHNESS, seed, surface);
-    scene.integrator = METHOD;
-    scene
-}
-
 /// One impact at Ψ₁ = tan γ on a wall `wall` (k_a^(w)/k_a^(d)), at speed `speed`, in the
 /// bond-length reading ([`Reading::BondLength`], 800 + 4000 points).
 pub fn run(prefix: &str, wall: f64, psi1: f64, speed: f64, sample: u64, cfg: &RunConfig) -> RunSpec {
@@ -118,19 +102,9 @@ pub const STIFF_FACTOR: f64 = super::DISSERTATION_E / super::RANDOM_LATTICE_E;
 /// at 10⁻³ R/c) 59 of 1200 impacts stopped with an energy error above 1 %, 40 of them at Ψ₁ ≤ 1.
 pub const STIFF_DT: f64 = 1e-3;
 
-/// [`scene`] in `reading`.
-pub fn scene_in(
-    reading: Reading,
-    psi1: f64,
-    speed: f64,
-    points: (usize, usize),
-    wall: f64,
-    seed: u64,
-) -> crate::scene::spec::SceneSpec {
-    scene_in_read(reading, psi1, speed, points, wall, seed, None)
-}
-
-/// [`scene_in`] under the surface reading `surface` ([`scene_read`]).
+/// The Ch. 5.1 scene at Ψ₁ = tan γ with `points` (disk, wall) on a wall `wall` (k_a^(w)/k_a^(d)),
+/// integrated with [`METHOD`], in `reading`, under the surface reading `surface`
+/// (`presets::oblique_ch5_read`; `None`: the readings every case ran before 2026-12-21).
 pub fn scene_in_read(
     reading: Reading,
     psi1: f64,
@@ -140,7 +114,8 @@ pub fn scene_in_read(
     seed: u64,
     surface: Option<&presets::SurfaceReading>,
 ) -> crate::scene::spec::SceneSpec {
-    let s = scene_read(psi1, speed, points, wall, seed, surface);
+    let mut s = presets::oblique_ch5_read(psi1.atan(), speed, points.0, points.1, wall, ROUGHNESS, seed, surface);
+    s.integrator = METHOD;
     match reading {
         Reading::BondLength => s,
         Reading::Stiff => {
@@ -163,8 +138,21 @@ pub fn run_in(
     sample: u64,
     cfg: &RunConfig,
 ) -> RunSpec {
+    run_in_read(reading, prefix, at, points, sample, cfg, None)
+}
+
+/// [`run_in`] under the surface reading `surface` (`sens_ch5`'s cells, the literal sweeps).
+pub fn run_in_read(
+    reading: Reading,
+    prefix: &str,
+    at: (f64, f64, f64),
+    points: (usize, usize),
+    sample: u64,
+    cfg: &RunConfig,
+    surface: Option<&presets::SurfaceReading>,
+) -> RunSpec {
     let (wall, psi1, speed) = at;
-    let scene = scene_in(reading, psi1, speed, points, wall, super::lattice_seed(cfg, sample));
+    let scene = scene_in_read(reading, psi1, speed, points, wall, super::lattice_seed(cfg, sample), surface);
     let mut coords = BTreeMap::from([
         ("psi1".into(), psi1),
         ("sample".into(), sample as f64),
@@ -175,29 +163,6 @@ pub fn run_in(
         coords.insert("stiffness".into(), STIFF_FACTOR);
     }
     RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
-}
-
-/// One impact of sample `k` at Ψ₁ = `psi` on the wall k_a^(w)/k_a^(d) = `wall` in the stiff
-/// reading with the surface reading `reading` (`presets::oblique_ch5_read`), labelled
-/// `<prefix>_p<Ψ₁>_s<k>` (`sens_ch5`'s cells and the literal sweeps share this).
-pub fn run_read(
-    cfg: &RunConfig,
-    prefix: &str,
-    reading: &presets::SurfaceReading,
-    wall: f64,
-    psi: f64,
-    k: u64,
-) -> RunSpec {
-    let seed = super::lattice_seed(cfg, k);
-    let scene = scene_in_read(Reading::Stiff, psi, SPEED, POINTS, wall, seed, Some(reading));
-    let coords = BTreeMap::from([
-        ("psi1".into(), psi),
-        ("sample".into(), k as f64),
-        ("wall".into(), wall),
-        ("speed".into(), SPEED),
-        ("stiffness".into(), STIFF_FACTOR),
-    ]);
-    RunSpec { label: format!("{prefix}_p{psi}_s{k}"), coords, job: Job::impact(scene) }
 }
 
 /// Label prefix of the literal reading's sweeps (`lit_soft`, `lit_hard`: `sens_ch5`'s `lit`
@@ -217,7 +182,7 @@ pub fn literal_plan(cfg: &RunConfig, wall: (&str, f64)) -> Vec<RunSpec> {
     FULL_PSI1
         .iter()
         .flat_map(|&p| (0..n).map(move |k| (p, k)))
-        .map(|(p, k)| run_read(cfg, &prefix, &reading, wall.1, p, k))
+        .map(|(p, k)| run_in_read(Reading::Stiff, &prefix, (wall.1, p, SPEED), POINTS, k, cfg, Some(&reading)))
         .collect()
 }
 
