@@ -7,7 +7,11 @@
 //!
 //! **Simulated.** The shared Ch. 4 plan (`shared::ch4`, pool `ch4`): the rough 1600-point
 //! random disk on the rough 1600-point random wall at v_n = 0.1c, tan γ = 0.1 … 6, with the
-//! contact centred on the wall. e = −v_n'/v_n of the disk's centre of mass (Eq 1.1).
+//! contact centred on the wall. e = −v_n'/v_n of the disk's centre of mass (Eq 1.1). The entries
+//! judge the literal reading's series (`shared::ch4::MAIN`, `SurfaceReading::literal_ch4`: the
+//! reading the text's words support, written down before it was run, `shared::ch4` "Readings of
+//! the text"); the present reading (`shared::ch4::PRESENT`, the scene every Ch. 4 run used before
+//! 2026-12-21) is the variant `present` at full fidelity, its values `<name>_present`.
 //!
 //! **Measured.** `e_plateau`: mean e over every sample at 2.5 ≤ cot γ ≤ 6. `e_drop_small_cot`:
 //! `e_plateau` minus the mean e at the two smallest cot γ (1/6 and 1/4: 80.5°, 76°), also
@@ -22,9 +26,9 @@
 //! that range: one lattice gives high or low e at every angle (sample means 0.59–0.90 with
 //! polar sampling), so the impacts at different angles are not independent.
 //!
-//! **Diagnostic (full fidelity only).** The preset samples the disk's points uniformly by
-//! area; Ch. 1.3's recipe is r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim).
-//! At full fidelity the same sweep is also run with polar sampling (`e_plateau_polar`, series
+//! **Diagnostic (full fidelity only).** The present reading samples the disk's points uniformly
+//! by area; Ch. 1.3's recipe is r and θ uniform (`Sampling::Polar`: crowded centre, sparse rim;
+//! the literal reading's). At full fidelity the present reading's sweep is also run with polar sampling (`e_plateau_polar`, series
 //! `e polar sampling`). A reduced full sweep (`--full --samples 12`: 14 angles × 12 samples
 //! each way) gave e on 2.5 ≤ cot γ ≤ 6 = 0.729 ± 0.020 with polar sampling against
 //! 0.688 ± 0.016 by area, and no plateau of β either way.
@@ -39,20 +43,24 @@
 //! 0.1c. Lowering the speed raises β by ≈ 0.2 but leaves it far below β0 = 0.56: a speed
 //! (units) factor of ≈ 1.4 would explain e, not β.
 //!
-//! **Fidelities.** quick: 10 angles × 6 samples (60 impacts, ≈ 0.43 s of CPU each with
-//! velocity Verlet (`shared::ch4`'s economy): ≈ 26 s, shared with Figs 4.6 and 4.7); full: 14
-//! angles × 100 samples (1400 impacts, ≈ 10 min of CPU) and the same again with polar sampling.
+//! **Fidelities.** quick: the literal series at 10 angles × 6 samples (60 impacts, ≈ 1.25 s of
+//! CPU each with velocity Verlet, `shared::ch4`'s economy: ≈ 75 s, shared with Figs 4.6 and 4.7
+//! and `sens_ch4`); full: the literal series at 14 angles × 100 samples (1400 impacts), the
+//! present reading's the same (variant `present`, ≈ 0.6 s each) and again with polar sampling.
 //!
-//! **Literal reading (full fidelity, a variant).** The series `lit` (`shared::ch4::literal_plan`:
-//! `SurfaceReading::literal_ch4`, the reading the text's words support, at the 14 angles × 100
-//! samples, fixed lattices s mod 5) is run beside the present reading's and reported as
-//! `e_plateau_lit`, with its series; the entries still judge the present reading's main series, and
-//! become the literal one's once Figs 4.5–4.7 and Ch. 5 move to that reading together. The
-//! values' se are `sens_ch4`'s (its `lit` cell shares these runs at 8 angles × 32 samples).
+//! **Literal reading (2026-12-22, `restitution run fig4_05 --full` on the committed cache).**
+//! 1400 impacts, none failed, 1.69 s of CPU each: e on 2.5 ≤ cot γ ≤ 6 = 0.682 ± 0.011 and
+//! 0.68–0.72 at every angle: e does not fall towards grazing incidence (0.718 and 0.704 at
+//! cot γ = 1/6 and 1/4; `e_drop_small_cot` = −0.029 ± 0.005, a declared deviation). The literal
+//! wall is the convex hull's top, a few long facets (`RectSurface::Hull`), on which the disk
+//! barely grips (fig4_06: μ0 = 0.004); in the present reading (μ0 = 0.157) e falls to 0.44 at
+//! cot γ = 1/6. Largest energy error 1.8·10⁻⁴ (present 6.9·10⁻³). `sens_ch4` attributes the gap
+//! to 0.8: the chain-topped wall with vertex ends +0.118 ± 0.010, the wall's own unit
+//! +0.069 ± 0.013 (both: 0.830).
 //!
 //! **Reference data:** `reference-data/fig4_05.json`.
 
-use super::shared::ch4::{self as ch4, MAIN};
+use super::shared::ch4::{self as ch4, MAIN, PRESENT};
 use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
 use crate::lattice::Sampling;
 use crate::scene::spec::LatticeSpec;
@@ -60,8 +68,62 @@ use crate::scene::spec::LatticeSpec;
 /// The case.
 pub struct Case;
 
-/// Label prefix of the polar-sampling diagnostic.
+/// Label prefix of the polar-sampling diagnostic (the present reading with `Sampling::Polar`).
 const POLAR: &str = "polar";
+
+/// The values, series and notes of one series of the plan (`prefix`: [`MAIN`] or [`PRESENT`]),
+/// from its runs alone.
+fn reduce_series(runs: &[RunResult], prefix: &str) -> Result<Outcome, String> {
+    let runs = &ch4::only(runs, prefix)[..];
+    let mut out = Outcome::default();
+    let e = ch4::series(runs, prefix, "e", "e", "e");
+    let plateau = ch4::e_plateau(runs, prefix).ok_or("no run at 2.5 ≤ cot γ ≤ 6")?;
+    out.values.insert("e_plateau".into(), plateau.mean);
+    out.values.insert("e_plateau_se".into(), plateau.se.unwrap_or(f64::NAN));
+    let small: Vec<f64> = e.points.iter().take(2).map(|p| p.mean).collect();
+    if small.len() == 2 {
+        let e_small = 0.5 * (small[0] + small[1]);
+        out.values.insert("e_small_cot".into(), e_small);
+        out.values.insert("e_drop_small_cot".into(), plateau.mean - e_small);
+        out.series.push(Series {
+            name: "e drop small cot".into(),
+            quantity: "e(2.5 ≤ cot γ ≤ 6) − e(two smallest cot γ)".into(),
+            points: crate::harness::Point::reduce(0.0, &[plateau.mean - e_small]).into_iter().collect(),
+        });
+    }
+    let low = Series {
+        name: "e cot<=2.5".into(),
+        quantity: "e".into(),
+        points: e.points.iter().filter(|p| p.x <= ch4::E_RANGE.0).copied().collect(),
+    };
+    out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
+    let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
+    out.values.insert("energy_error".into(), worst);
+    // What the energy error can do to e: e² = E_n'/E_n, E_n = E (1 + tan²γ)⁻¹, so a
+    // relative error ε of the total E moves e by at most ε (1 + tan²γ)/(2e).
+    let de = runs
+        .iter()
+        .filter_map(|r| Some(r.get("energy_error")? * (1.0 + r.spec.coord("tan").powi(2)) / (2.0 * r.get("e")?)))
+        .fold(0.0, f64::max);
+    out.values.insert("e_error_from_energy".into(), de);
+    out.notes.push(format!(
+        "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se over {} lattice samples); e at cot γ = {:?}: {:?}",
+        plateau.mean,
+        plateau.se.unwrap_or(f64::NAN),
+        plateau.n,
+        e.points.iter().map(|p| (p.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        e.points.iter().map(|p| (p.mean * 1e3).round() / 1e3).collect::<Vec<_>>()
+    ));
+    let failed = ch4::failures(runs);
+    if !failed.is_empty() {
+        out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
+    }
+    let (wall, n) = ch4::cost(runs, prefix);
+    out.notes.push(format!("{n} impacts, {wall:.1} s of CPU ({:.2} s each).", wall / n.max(1) as f64));
+    out.series.push(e);
+    out.series.push(low);
+    Ok(out)
+}
 
 impl Reproduction for Case {
     fn id(&self) -> &'static str {
@@ -85,7 +147,7 @@ impl Reproduction for Case {
         if cfg.fidelity == Fidelity::Quick {
             return runs;
         }
-        runs.extend(ch4::literal_plan(cfg));
+        runs.extend(ch4::present_plan(cfg));
         for &t in &ch4::tans(Fidelity::Full) {
             for s in 0..ch4::samples(cfg) {
                 let mut scene = ch4::scene(t, ch4::POINTS, ch4::DELTA, ch4::seed(cfg, s));
@@ -105,41 +167,20 @@ impl Reproduction for Case {
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "cot γ".into(),
-                y_label: "normal restitution e".into(),
-                series: vec!["e rough".into(), "e literal".into()],
-                ..Default::default()
-            },
+        let mut out = reduce_series(runs, MAIN).map_err(fail)?;
+        out.plot = PlotSpec {
+            x_label: "cot γ".into(),
+            y_label: "normal restitution e".into(),
+            series: vec!["e".into(), "e (present)".into(), "e polar sampling".into()],
             ..Default::default()
         };
-        // The literal reading's series (full only) apart: the values below are the present reading's.
-        let (lit, rest) = ch4::split_literal(runs);
-        let runs = &rest[..];
-        ch4::literal_values(&mut out, &lit, "e", "e literal");
-        let e = ch4::series(runs, MAIN, "e", "e rough", "e");
-        let plateau = ch4::e_plateau(runs, MAIN).ok_or_else(|| fail("no run at 2.5 ≤ cot γ ≤ 6".into()))?;
-        out.values.insert("e_plateau".into(), plateau.mean);
-        out.values.insert("e_plateau_se".into(), plateau.se.unwrap_or(f64::NAN));
-        let small: Vec<f64> = e.points.iter().take(2).map(|p| p.mean).collect();
-        if small.len() == 2 {
-            let e_small = 0.5 * (small[0] + small[1]);
-            out.values.insert("e_small_cot".into(), e_small);
-            out.values.insert("e_drop_small_cot".into(), plateau.mean - e_small);
-            out.series.push(Series {
-                name: "e drop small cot".into(),
-                quantity: "e(2.5 ≤ cot γ ≤ 6) − e(two smallest cot γ)".into(),
-                points: crate::harness::Point::reduce(0.0, &[plateau.mean - e_small]).into_iter().collect(),
-            });
+        // The present reading, a named variant (full fidelity).
+        if runs.iter().any(|r| ch4::is(r, PRESENT)) {
+            let present = reduce_series(runs, PRESENT).map_err(fail)?;
+            super::shared::merge_variant(&mut out, present, ch4::PRESENT_NAME);
         }
-        let low = Series {
-            name: "e cot<=2.5".into(),
-            quantity: "e".into(),
-            points: e.points.iter().filter(|p| p.x <= ch4::E_RANGE.0).copied().collect(),
-        };
-        out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
-        // Diagnostic: the dissertation's literal sampling (Ch. 1.3, r uniform in [0, R]).
+        // Diagnostic: the present reading with the dissertation's literal sampling (Ch. 1.3, r
+        // uniform in [0, R]).
         let polar = ch4::series(runs, POLAR, "e", "e polar sampling", "e");
         if let Some(p) = ch4::e_plateau(runs, POLAR) {
             out.values.insert("e_plateau_polar".into(), p.mean);
@@ -147,41 +188,16 @@ impl Reproduction for Case {
             let b: Vec<f64> = ch4::samples_of(runs, POLAR, "beta").into_iter().map(|(_, b)| b).collect();
             let bp = crate::harness::Point::reduce(0.0, &b);
             out.notes.push(format!(
-                "Polar sampling (Ch. 1.3's literal recipe, r uniform in [0, R]; the preset samples by area): e on \
-                 2.5 ≤ cot γ ≤ 6 = {:.3} ± {:.3} ({} impacts); mean β over those angles {:.3} ± {:.3}.",
+                "Polar sampling in the present reading (Ch. 1.3's recipe, r uniform in [0, R]; the present reading \
+                 samples by area): e on 2.5 ≤ cot γ ≤ 6 = {:.3} ± {:.3} ({} impacts); mean β over those angles {:.3} ± {:.3}.",
                 p.mean,
                 p.se.unwrap_or(f64::NAN),
                 p.n,
                 bp.map_or(f64::NAN, |q| q.mean),
                 bp.and_then(|q| q.se).unwrap_or(f64::NAN)
             ));
+            out.series.push(polar);
         }
-        out.series.push(polar);
-        let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
-        out.values.insert("energy_error".into(), worst);
-        // What the energy error can do to e: e² = E_n'/E_n, E_n = E (1 + tan²γ)⁻¹, so a
-        // relative error ε of the total E moves e by at most ε (1 + tan²γ)/(2e).
-        let de = runs
-            .iter()
-            .filter_map(|r| Some(r.get("energy_error")? * (1.0 + r.spec.coord("tan").powi(2)) / (2.0 * r.get("e")?)))
-            .fold(0.0, f64::max);
-        out.values.insert("e_error_from_energy".into(), de);
-        out.notes.push(format!(
-            "e on 2.5 ≤ cot γ ≤ 6: {:.3} ± {:.3} (se over {} lattice samples); e at cot γ = {:?}: {:?}",
-            plateau.mean,
-            plateau.se.unwrap_or(f64::NAN),
-            plateau.n,
-            e.points.iter().map(|p| (p.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
-            e.points.iter().map(|p| (p.mean * 1e3).round() / 1e3).collect::<Vec<_>>()
-        ));
-        let failed = ch4::failures(runs);
-        if !failed.is_empty() {
-            out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
-        }
-        let (wall, n) = ch4::cost(runs, MAIN);
-        out.notes.push(format!("{n} impacts, {wall:.1} s of CPU ({:.2} s each).", wall / n.max(1) as f64));
-        out.series.push(e);
-        out.series.push(low);
         Ok(out)
     }
 }

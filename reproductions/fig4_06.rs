@@ -11,7 +11,9 @@
 //! cot γ".
 //!
 //! **Simulated.** The shared Ch. 4 plan (`shared::ch4`, pool `ch4`: rough 1600-point disk and
-//! wall, v_n = 0.1c, tan γ = 0.1 … 6) and, as this case's own runs: the same scene without
+//! wall, v_n = 0.1c, tan γ = 0.1 … 6), whose literal reading (`shared::ch4::MAIN`) the entries on
+//! β0 and μ0 judge and whose present reading (`shared::ch4::PRESENT`, the variant `present`, values
+//! `<name>_present`) is the baseline of this case's own runs, all built on the present reading: the same scene without
 //! roughness on either surface (`smooth`); the Fig 4.4a disk (`LatticeSpec::MixedDisk`,
 //! triangular interior, random exterior layer of 3 mean spacings, 1600 points, δ = 0.03 R)
 //! at orientations θ = 0 and 30° (`tri0`, `tri30`: the triangular lattice repeats every 60°);
@@ -41,7 +43,8 @@
 //! **Speed probe (commit 74fcfb65).** At v_n = 0.07c e meets the dissertation's 0.8 but β stays far below
 //! β0 = 0.56: a speed (units) factor explains e, not β (measurements and command in `fig4_05`).
 //!
-//! **Fidelities.** quick: main 10 angles × 6 samples (shared, ≈ 26 s of CPU); smooth 3 angles
+//! **Fidelities.** quick: the literal and the present main series at 10 angles × 6 samples each
+//! (shared, ≈ 75 s and ≈ 26 s of CPU); smooth 3 angles
 //! (cot γ = 0.5, 2, 3.33, 4 samples: at cot γ = 5 the smooth
 //! disk's 3–4-sample mean has se ≈ 0.2); tri0/tri30 3 × 2 each (cot γ = 0.5, 2, 3.33: at cot γ ≥ 5 a 2-sample
 //! mean has se ≈ 0.4, too coarse for a sign); d0215 4 × 3; sq01/sq03
@@ -71,16 +74,20 @@
 //! same step under the printed rule and all complete under `FoldRule::Facing` (e = 0.43–0.61).
 //! The series keeps the printed rule, as the 1600-point series does.
 //!
-//! **Literal reading (full fidelity, a variant).** The series `lit` (`shared::ch4::literal_plan`:
-//! `SurfaceReading::literal_ch4`, the reading the text's words support, at the 14 angles × 100
-//! samples, fixed lattices s mod 5) is run beside the present reading's and reported as
-//! `e_plateau_lit`, `beta0_plateau_lit`, `beta0_fit_lit` (Walton, Eq 4.3) and `mu0_slope_lit`, with its series; the entries still judge the present reading's main series, and
-//! become the literal one's once Figs 4.5–4.7 and Ch. 5 move to that reading together. The
-//! values' se are `sens_ch4`'s (its `lit` cell shares these runs at 8 angles × 32 samples).
+//! **Literal reading (2026-12-22, `restitution run fig4_06 --full` on the committed cache).**
+//! 1400 impacts, none failed. β stays near −1: −0.99 at cot γ = 1/6, −0.97 at 1, −0.95 at 2,
+//! −0.91 at 4, −0.74 at 10 (se 0.005–0.29). Walton's fit: β0 = −0.74 ± 0.23, μ0 = 0.004
+//! (e = 0.682, k = 4.00: the literal disk's polar sampling gives I/MR² = 0.333); the sliding-branch
+//! slope μ0 = 0.005 ± 0.004; `beta0_plateau` = −0.86 ± 0.15. The literal wall is the convex
+//! hull's top, a few long facets (`RectSurface::Hull`): the rough disk slides on it almost as the
+//! smooth disk does (β ≈ −1). `sens_ch4` attributes the rise of β0 and μ0 to the chain-topped wall
+//! with vertex ends (+0.72 ± 0.14 on beta0_plateau, +0.112 ± 0.005 on μ0). The Ch. 4.4 variants
+//! (smooth, triangular, δ, size, square) stay on the present reading, whose series they are
+//! compared with; their literal-reading versions are not run.
 //!
 //! **Reference data:** `reference-data/fig4_06.json`.
 
-use super::shared::ch4::{self as ch4, MAIN};
+use super::shared::ch4::{self as ch4, MAIN, PRESENT};
 use crate::fit::theory_fits::walton_crossover_cot;
 use crate::forces::SpringLaw;
 use crate::harness::{
@@ -227,10 +234,9 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+        // The literal main series, and the present one the Ch. 4.4 variants are compared with.
         let mut runs = ch4::main_plan(cfg);
-        if cfg.fidelity == Fidelity::Full {
-            runs.extend(ch4::literal_plan(cfg));
-        }
+        runs.extend(ch4::present_plan(cfg));
         for v in variants(cfg) {
             for &t in &v.tans {
                 for s in 0..v.samples {
@@ -253,69 +259,36 @@ impl Reproduction for Case {
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "cot γ".into(),
-                y_label: "tangential restitution β".into(),
-                series: vec![
-                    "beta rough".into(),
-                    "beta smooth".into(),
-                    "beta triangular th0".into(),
-                    "beta triangular th30".into(),
-                    "beta d=0.0215".into(),
-                    "beta N=400".into(),
-                    "beta N=6400".into(),
-                    "beta square nu=0.1".into(),
-                    "beta square nu=0.3".into(),
-                    "beta literal".into(),
-                ],
-                ..Default::default()
-            },
+        let mut out = main_values(runs, MAIN).map_err(fail)?;
+        out.plot = PlotSpec {
+            x_label: "cot γ".into(),
+            y_label: "tangential restitution β".into(),
+            series: vec![
+                "beta".into(),
+                "beta (present)".into(),
+                "beta smooth".into(),
+                "beta triangular th0".into(),
+                "beta triangular th30".into(),
+                "beta d=0.0215".into(),
+                "beta N=400".into(),
+                "beta N=6400".into(),
+                "beta square nu=0.1".into(),
+                "beta square nu=0.3".into(),
+            ],
             ..Default::default()
         };
-        // The literal reading's series (full only) apart: the values below are the present reading's.
-        let (lit, rest) = ch4::split_literal(runs);
-        let runs = &rest[..];
-        ch4::literal_values(&mut out, &lit, "beta", "beta literal");
+        // The present reading, a named variant, and the baseline of the Ch. 4.4 variants below
+        // (they are built on it: `shared::ch4::PRESENT`).
+        let present = main_values(runs, PRESENT).map_err(fail)?;
+        let (e, k) = (present.values["e_used"], present.values["inertia_factor"]);
+        super::shared::merge_variant(&mut out, present, ch4::PRESENT_NAME);
         let beta = |prefix: &str, name: &str| ch4::series(runs, prefix, "beta", name, "β");
-        let main = beta(MAIN, "beta rough");
-        let w = ch4::walton_fit(runs, MAIN, &main).map_err(fail)?;
-        let (e, k) = (w.e, w.k);
-        out.values.insert("e_used".into(), e);
-        out.values.insert("inertia_factor".into(), k);
-        match &w.fit {
-            Ok(f) => {
-                for p in &f.params {
-                    out.fits.insert(p.name.clone(), FitParam { value: p.value, stderr: p.stderr });
-                }
-                if let Ok(c0) = walton_crossover_cot(f, e, k) {
-                    out.values.insert("cot_gamma0".into(), c0.value);
-                }
-                let (mu0, beta0) = (f.params[0].value, f.params[1].value);
-                out.notes.push(format!(
-                    "Walton fit (e = {e:.3}, k = 1 + MR²/I = {k:.4}, I/MR² = {:.4}): μ0 = {mu0:.4} ± {:.4}, β0 = {beta0:.3} ± {:.3}, chi2/dof = {}.",
-                    w.inertia,
-                    f.params[0].stderr,
-                    f.params[1].stderr,
-                    f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
-                ));
-                let xs: Vec<f64> = (0..=100).map(|i| 0.05 + 10.0 * f64::from(i) / 100.0).collect();
-                let y = xs.iter().map(|&c| beta_eq4_3(c, e, mu0, beta0, k).map_or(f64::NAN, |r| r.0)).collect();
-                out.curves.push(Curve::line("Eq 4.3, fitted", xs.clone(), y));
-                let (de, dmu, db, dk) = DISSERTATION;
-                let y = xs.iter().map(|&c| beta_eq4_3(c, de, dmu, db, dk).map_or(f64::NAN, |r| r.0)).collect();
-                out.curves.push(Curve::line("Eq 4.3, β0 = 0.56, μ0 = 0.18, e = 0.8", xs, y));
-            }
-            Err(err) => out.notes.push(format!("Walton fit failed: {err}")),
-        }
-        // μ0 from the sliding-branch slope (Ch. 4.4), main and δ = 2.15e-2 R.
+        let base = beta(PRESENT, "beta (present)");
+        // μ0 from the sliding-branch slope (Ch. 4.4) at δ = 2.15e-2 R, against the present
+        // reading's at δ = 0.03 R (same e and k).
         let d0215 = beta("d0215", "beta d=0.0215");
-        let slope = ch4::slope_mu0(&main, e, k);
+        let slope = ch4::slope_mu0(&base, e, k);
         let slope_small = ch4::slope_mu0(&d0215, e, k);
-        if let Some((m, s)) = slope {
-            out.values.insert("mu0_slope".into(), m);
-            out.values.insert("mu0_slope_se".into(), s);
-        }
         if let Some((m, s)) = slope_small {
             out.values.insert("mu0_slope_d0215".into(), m);
             out.values.insert("mu0_slope_d0215_se".into(), s);
@@ -323,7 +296,7 @@ impl Reproduction for Case {
         if let (Some((a, sa)), Some((b, sb))) = (slope, slope_small) {
             out.series.push(single("mu0 rough minus d0215", "μ0(δ = 0.03) − μ0(δ = 0.0215)", 0.0, a - b));
             out.notes.push(format!(
-                "Sliding-branch slope (cot γ = 0.25–2): μ0 = {a:.4} ± {sa:.4} at δ = 0.03 R, {b:.4} ± {sb:.4} at δ = 0.0215 R."
+                "Sliding-branch slope (cot γ = 0.25–2), present reading: μ0 = {a:.4} ± {sa:.4} at δ = 0.03 R, {b:.4} ± {sb:.4} at δ = 0.0215 R."
             ));
         }
         // Without roughness, triangular-lattice disks.
@@ -353,15 +326,15 @@ impl Reproduction for Case {
         let spread_v = ch4::spread_excess;
         let spread = ch4::spread_signed;
         let mut flat = vec![];
-        for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &main), (LARGE_POINTS, &large)] {
+        for (n, s) in [(SMALL_POINTS, &small), (ch4::POINTS, &base), (LARGE_POINTS, &large)] {
             if let Some(sd) = spread_v(s, &large_cot(s)).map(|v| v.max(0.0).sqrt()) {
                 flat.extend(Point::reduce(n as f64, &[sd]));
                 out.values.insert(format!("beta_spread_large_cot_n{n}"), sd);
             }
         }
         for (lo, hi, pending) in [
-            ((SMALL_POINTS, &small, "n400"), (ch4::POINTS, &main, MAIN), PENDING_SIZE_QUICK),
-            ((ch4::POINTS, &main, MAIN), (LARGE_POINTS, &large, "n6400"), PENDING_6400_QUICK),
+            ((SMALL_POINTS, &small, "n400"), (ch4::POINTS, &base, PRESENT), PENDING_SIZE_QUICK),
+            ((ch4::POINTS, &base, PRESENT), (LARGE_POINTS, &large, "n6400"), PENDING_6400_QUICK),
         ] {
             let key = format!("beta_spread_change_{}_to_{}", lo.0, hi.0);
             let hi_angles = large_cot(hi.1);
@@ -416,6 +389,7 @@ impl Reproduction for Case {
             quantity: "sd over cot γ ≥ 2.5 of the mean β".into(),
             points: flat,
         });
+        // Every run's contact, all series together: the wall's fixed ends bound them all.
         out.values.insert("contact_x_max".into(), ch4::contact_x_max(runs));
         for (p, s) in [
             ("smooth", &smooth),
@@ -424,7 +398,6 @@ impl Reproduction for Case {
             ("d0215", &d0215),
             ("n400", &small),
             ("n6400", &large),
-            (MAIN, &main),
         ] {
             let (wall, n) = ch4::cost(runs, p);
             out.notes.push(format!(
@@ -436,20 +409,17 @@ impl Reproduction for Case {
         }
         let failed = ch4::failures(runs);
         if !failed.is_empty() {
-            out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
+            out.notes.push(format!(
+                "{} of {} runs failed (every series): {}",
+                failed.len(),
+                runs.len(),
+                failed.join("; ")
+            ));
         }
         // β0 as the plateau mean (pooled samples at cot γ = 2, 3.33, 5) for the square disks
-        // and, for comparison, the main series.
-        let plateau = |prefix: &str| -> Option<Point> {
-            let v: Vec<f64> = ch4::samples_of(runs, prefix, "beta")
-                .into_iter()
-                .filter(|(c, _)| PLATEAU_TANS.iter().any(|t| (c * t - 1.0).abs() < 1e-9))
-                .map(|(_, b)| b)
-                .collect();
-            Point::reduce(0.0, &v)
-        };
-        for (prefix, name) in [(MAIN, "beta_plateau"), ("sq01", "beta0_square_nu0_1"), ("sq03", "beta0_square_nu0_3")] {
-            if let Some(p) = plateau(prefix) {
+        // (the main series' is `beta_plateau`, in `main_values`).
+        for (prefix, name) in [("sq01", "beta0_square_nu0_1"), ("sq03", "beta0_square_nu0_3")] {
+            if let Some(p) = plateau(runs, prefix) {
                 out.values.insert(name.into(), p.mean);
                 out.values.insert(format!("{name}_se"), p.se.unwrap_or(f64::NAN));
                 out.notes.push(format!(
@@ -460,28 +430,104 @@ impl Reproduction for Case {
                 ));
             }
         }
-        // β0 as the text's "stable maximum value" (Ch. 4.4): the mean β of the main series over
-        // cot γ ≥ 2.5, the range where Ch. 4.3 averages e; beside the Walton fit's β0, not
-        // instead of it (shared/ch4.rs, readings, item 9).
-        let far: Vec<f64> = ch4::samples_of(runs, MAIN, "beta")
-            .into_iter()
-            .filter(|(c, _)| *c >= ch4::E_RANGE.0 - 1e-9)
-            .map(|(_, b)| b)
-            .collect();
-        if let Some(p) = Point::reduce(0.0, &far) {
-            out.values.insert("beta0_plateau".into(), p.mean);
-            // No se here: the impacts of one lattice sample are correlated across angles, and the
-            // verdict's bootstrap over the samples gives the se (≈ 2× the impacts' at full).
-            out.notes.push(format!(
-                "beta0_plateau: mean β at cot γ ≥ {} = {:.3} over {} impacts (se: the verdict table's bootstrap over the samples)",
-                ch4::E_RANGE.0,
-                p.mean,
-                p.n
-            ));
-        }
         let sq01 = beta("sq01", "beta square nu=0.1");
         let sq03 = beta("sq03", "beta square nu=0.3");
-        out.series.extend([main, smooth, tri0, tri30, d0215, small, large, sq01, sq03]);
+        out.series.extend([smooth, tri0, tri30, d0215, small, large, sq01, sq03]);
         Ok(out)
     }
+}
+
+/// β pooled over the samples at cot γ = 2, 3.33, 5 ([`PLATEAU_TANS`]) of series `prefix`.
+fn plateau(runs: &[RunResult], prefix: &str) -> Option<Point> {
+    let v: Vec<f64> = ch4::samples_of(runs, prefix, "beta")
+        .into_iter()
+        .filter(|(c, _)| PLATEAU_TANS.iter().any(|t| (c * t - 1.0).abs() < 1e-9))
+        .map(|(_, b)| b)
+        .collect();
+    Point::reduce(0.0, &v)
+}
+
+/// The values of one series of the plan (`prefix`: [`MAIN`] or [`PRESENT`]), from its runs
+/// alone: Walton's fit (Eq 4.3), the sliding-branch μ0, the plateau means of β, its series.
+fn main_values(runs: &[RunResult], prefix: &str) -> Result<Outcome, String> {
+    let runs = &ch4::only(runs, prefix)[..];
+    let mut out = Outcome::default();
+    let main = ch4::series(runs, prefix, "beta", "beta", "β");
+    let w = ch4::walton_fit(runs, prefix, &main)?;
+    let (e, k) = (w.e, w.k);
+    out.values.insert("e_used".into(), e);
+    out.values.insert("inertia_factor".into(), k);
+    match &w.fit {
+        Ok(f) => {
+            for p in &f.params {
+                out.fits.insert(p.name.clone(), FitParam { value: p.value, stderr: p.stderr });
+            }
+            if let Ok(c0) = walton_crossover_cot(f, e, k) {
+                out.values.insert("cot_gamma0".into(), c0.value);
+            }
+            let (mu0, beta0) = (f.params[0].value, f.params[1].value);
+            out.notes.push(format!(
+                "Walton fit (e = {e:.3}, k = 1 + MR²/I = {k:.4}, I/MR² = {:.4}): μ0 = {mu0:.4} ± {:.4}, β0 = {beta0:.3} ± {:.3}, chi2/dof = {}.",
+                w.inertia,
+                f.params[0].stderr,
+                f.params[1].stderr,
+                f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
+            ));
+            let xs: Vec<f64> = (0..=100).map(|i| 0.05 + 10.0 * f64::from(i) / 100.0).collect();
+            let y = xs.iter().map(|&c| beta_eq4_3(c, e, mu0, beta0, k).map_or(f64::NAN, |r| r.0)).collect();
+            out.curves.push(Curve::line("Eq 4.3, fitted", xs.clone(), y));
+            let (de, dmu, db, dk) = DISSERTATION;
+            let y = xs.iter().map(|&c| beta_eq4_3(c, de, dmu, db, dk).map_or(f64::NAN, |r| r.0)).collect();
+            out.curves.push(Curve::line("Eq 4.3, β0 = 0.56, μ0 = 0.18, e = 0.8", xs, y));
+        }
+        Err(err) => out.notes.push(format!("Walton fit failed: {err}")),
+    }
+    // μ0 from the sliding-branch slope (Ch. 4.4).
+    if let Some((m, s)) = ch4::slope_mu0(&main, e, k) {
+        out.values.insert("mu0_slope".into(), m);
+        out.values.insert("mu0_slope_se".into(), s);
+        out.notes.push(format!("Sliding-branch slope (cot γ = 0.25–2): μ0 = {m:.4} ± {s:.4}."));
+    }
+    if let Some(p) = plateau(runs, prefix) {
+        out.values.insert("beta_plateau".into(), p.mean);
+        out.values.insert("beta_plateau_se".into(), p.se.unwrap_or(f64::NAN));
+        out.notes.push(format!(
+            "beta_plateau: mean β at cot γ = 2, 3.33, 5 = {:.3} ± {:.3} (se, {} impacts)",
+            p.mean,
+            p.se.unwrap_or(f64::NAN),
+            p.n
+        ));
+    }
+    // β0 as the text's "stable maximum value" (Ch. 4.4): the mean β over cot γ ≥ 2.5, the range
+    // where Ch. 4.3 averages e; beside the Walton fit's β0, not instead of it (shared/ch4.rs,
+    // readings, item 9).
+    let far: Vec<f64> = ch4::samples_of(runs, prefix, "beta")
+        .into_iter()
+        .filter(|(c, _)| *c >= ch4::E_RANGE.0 - 1e-9)
+        .map(|(_, b)| b)
+        .collect();
+    if let Some(p) = Point::reduce(0.0, &far) {
+        out.values.insert("beta0_plateau".into(), p.mean);
+        // No se here: the impacts of one lattice sample are correlated across angles, and the
+        // verdict's bootstrap over the samples gives the se (≈ 2× the impacts' at full).
+        out.notes.push(format!(
+            "beta0_plateau: mean β at cot γ ≥ {} = {:.3} over {} impacts (se: the verdict table's bootstrap over the samples)",
+            ch4::E_RANGE.0,
+            p.mean,
+            p.n
+        ));
+    }
+    let failed = ch4::failures(runs);
+    if !failed.is_empty() {
+        out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
+    }
+    let (wall, n) = ch4::cost(runs, prefix);
+    out.notes.push(format!(
+        "β at cot γ = {:?}: {:?} ({n} impacts, {:.2} s each)",
+        main.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        main.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        wall / n.max(1) as f64
+    ));
+    out.series.push(main);
+    Ok(out)
 }

@@ -8,7 +8,9 @@
 //!
 //! **Simulated.** The shared Ch. 4 plan (`shared::ch4`, pool `ch4`): the rough 1600-point
 //! random disk on the rough random wall, v_n = 0.1c, tan γ = 0.1 … 6; β of the contact point
-//! (Eq A.3), mean over samples per angle.
+//! (Eq A.3), mean over samples per angle. The entries judge the literal reading's series
+//! (`shared::ch4::MAIN`); the present reading's is the variant `present` (full fidelity, values
+//! `<name>_present`).
 //!
 //! **Theory.** `theory::maw::MawParams::beta` (Eqs 4.4–4.6 with the corrections documented in
 //! `theory::maw`), evaluated directly at each cot γ (the dissertation interpolated with a
@@ -35,13 +37,18 @@
 //!
 //! **Fidelities.** As Figs 4.5/4.6 (the same runs): quick 10 angles × 6 samples, full 14 × 100.
 //!
-//! **Literal reading (full fidelity, a variant).** `shared::ch4::literal_plan`'s series (as
-//! fig4_05/fig4_06) against the dissertation's parameter set: `maw_rms_<region>_lit`, and the
-//! series `beta literal`; the entries judge the present reading's main series.
+//! **Literal reading (2026-12-22, `restitution run fig4_07 --full` on the committed cache).**
+//! Against the dissertation's parameter set: noise-corrected rms small 0.532 ± 0.016,
+//! intermediate 1.38, large 0.87 ± 0.25; the intermediate region is still the worst
+//! (`maw_intermediate_excess` = 0.51 ± 0.15), but our β stays near −1 (fig4_06), below Maw's
+//! curve everywhere. With the scene's parameters (β_x = 4.00 from the literal disk's
+//! I/MR² = 0.333, μ = 0.004 by Eq 4.7) the small region agrees (`scene_rms_small` = 0): Maw's
+//! theory with the friction the scene has describes the near-frictionless slide. Present reading
+//! (variant `present`): small 0.24, intermediate 0.64, large 0.09.
 //!
 //! **Reference data:** `reference-data/fig4_07.json`.
 
-use super::shared::ch4::{self as ch4, MAIN};
+use super::shared::ch4::{self as ch4, MAIN, PRESENT};
 use crate::harness::{Curve, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series};
 use crate::theory::maw::{eta_eq_b5, inertia_coefficients_eq_b2, MawParams, MawRegime, RigidBody};
 use crate::theory::walton::maw_mu_eq4_7;
@@ -97,7 +104,7 @@ impl Reproduction for Case {
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
         let mut runs = ch4::main_plan(cfg);
         if cfg.fidelity == crate::harness::Fidelity::Full {
-            runs.extend(ch4::literal_plan(cfg));
+            runs.extend(ch4::present_plan(cfg));
         }
         runs
     }
@@ -108,45 +115,54 @@ impl Reproduction for Case {
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "cot γ".into(),
-                y_label: "tangential restitution β".into(),
-                series: vec!["beta rough".into(), "beta literal".into()],
-                ..Default::default()
-            },
+        let mut out = reduce_series(runs, MAIN).map_err(fail)?;
+        out.plot = PlotSpec {
+            x_label: "cot γ".into(),
+            y_label: "tangential restitution β".into(),
+            series: vec!["beta".into(), "beta (present)".into()],
             ..Default::default()
         };
-        // The literal reading's series (full only) apart: the values below are the present reading's.
-        let (lit, rest) = ch4::split_literal(runs);
-        let runs = &rest[..];
-        let main = ch4::series(runs, MAIN, "beta", "beta rough", "β");
-        let diss = MawParams::dissertation();
-        // The scene's parameters.
-        let w = ch4::walton_fit(runs, MAIN, &main).map_err(fail)?;
-        let n = ch4::POINTS as f64;
-        let disk = RigidBody { mass: n, radius_of_gyration: w.inertia.sqrt(), r_x: 0.0, r_z: -1.0 };
-        let wall = RigidBody::rectangle(f64::INFINITY, 8.0, 2.0);
-        let (bx, bz) = inertia_coefficients_eq_b2(&disk, &wall).map_err(|e| fail(e.to_string()))?;
-        let (bx_free, _) =
-            inertia_coefficients_eq_b2(&disk, &RigidBody::rectangle(n, 8.0, 2.0)).map_err(|e| fail(e.to_string()))?;
-        let eta = eta_eq_b5(NU_OURS).map_err(|e| fail(e.to_string()))?;
-        out.values.insert("beta_x_scene".into(), bx);
-        out.values.insert("beta_z_scene".into(), bz);
-        out.values.insert("eta_scene".into(), eta);
-        out.values.insert("e_scene".into(), w.e);
-        let scene = match &w.fit {
-            Ok(f) => {
-                let mu = maw_mu_eq4_7(f.params[0].value, w.k, bx, bz).map_err(|e| fail(e.to_string()))?;
-                out.values.insert("mu_scene".into(), mu);
-                MawParams::new(mu, w.e.min(1.5), eta, bx, bz).ok()
-            }
-            Err(err) => {
-                out.notes.push(format!("Walton fit failed, no scene-parameter curve: {err}"));
-                None
-            }
-        };
-        out.notes.push(format!(
+        // The present reading, a named variant (full fidelity).
+        if runs.iter().any(|r| ch4::is(r, PRESENT)) {
+            let present = reduce_series(runs, PRESENT).map_err(fail)?;
+            super::shared::merge_variant(&mut out, present, ch4::PRESENT_NAME);
+        }
+        Ok(out)
+    }
+}
+
+/// The values, curves and notes of one series of the plan (`prefix`: [`MAIN`] or [`PRESENT`]).
+fn reduce_series(runs: &[RunResult], prefix: &str) -> Result<Outcome, String> {
+    let fail = |reason: String| reason;
+    let runs = &ch4::only(runs, prefix)[..];
+    let mut out = Outcome::default();
+    let main = ch4::series(runs, prefix, "beta", "beta", "β");
+    let diss = MawParams::dissertation();
+    // The scene's parameters.
+    let w = ch4::walton_fit(runs, prefix, &main).map_err(fail)?;
+    let n = ch4::POINTS as f64;
+    let disk = RigidBody { mass: n, radius_of_gyration: w.inertia.sqrt(), r_x: 0.0, r_z: -1.0 };
+    let wall = RigidBody::rectangle(f64::INFINITY, 8.0, 2.0);
+    let (bx, bz) = inertia_coefficients_eq_b2(&disk, &wall).map_err(|e| fail(e.to_string()))?;
+    let (bx_free, _) =
+        inertia_coefficients_eq_b2(&disk, &RigidBody::rectangle(n, 8.0, 2.0)).map_err(|e| fail(e.to_string()))?;
+    let eta = eta_eq_b5(NU_OURS).map_err(|e| fail(e.to_string()))?;
+    out.values.insert("beta_x_scene".into(), bx);
+    out.values.insert("beta_z_scene".into(), bz);
+    out.values.insert("eta_scene".into(), eta);
+    out.values.insert("e_scene".into(), w.e);
+    let scene = match &w.fit {
+        Ok(f) => {
+            let mu = maw_mu_eq4_7(f.params[0].value, w.k, bx, bz).map_err(|e| fail(e.to_string()))?;
+            out.values.insert("mu_scene".into(), mu);
+            MawParams::new(mu, w.e.min(1.5), eta, bx, bz).ok()
+        }
+        Err(err) => {
+            out.notes.push(format!("Walton fit failed, no scene-parameter curve: {err}"));
+            None
+        }
+    };
+    out.notes.push(format!(
             "Scene parameters: β_x = {bx:.4}, β_z = {bz:.1} (Eq B.2, disk I/MR² = {:.4}, immovable wall; a free \
              wall of the disk's mass would give β_x = {bx_free:.4}), η = {eta:.4} (Eq B.5, ν = {NU_OURS}), e = {:.3}, μ = {} \
              (Eq 4.7 from the Walton μ0).",
@@ -154,69 +170,48 @@ impl Reproduction for Case {
             w.e,
             out.values.get("mu_scene").map_or("-".into(), |m| format!("{m:.4}"))
         ));
-        // Curves.
-        let xs: Vec<f64> = (0..=200).map(|i| 0.05 + 10.0 * f64::from(i) / 200.0).collect();
-        let curve = |p: &MawParams| xs.iter().map(|&c| p.beta(c).map_or(f64::NAN, |o| o.beta)).collect::<Vec<_>>();
-        out.curves.push(Curve::line("Maw, η = 1.015, e = 0.8, μ = 0.18, β_x = 3.02", xs.clone(), curve(&diss)));
-        if let Some(p) = &scene {
-            out.curves.push(Curve::line(
-                format!("Maw, scene: η = {:.3}, e = {:.2}, μ = {:.3}, β_x = {:.2}", p.eta, p.e, p.mu, p.beta_x),
-                xs.clone(),
-                curve(p),
-            ));
-        }
-        // Regions and residuals.
-        let names = ["small", "intermediate", "large"];
-        // Noise-corrected rms residuals (rms_by_regime); at quick fidelity the large-cot means are
-        // noisy and their entries say so (`quick_inconclusive` in the reference data).
-        let d = rms_by_regime(&main, &diss, &diss);
-        for (name, v) in names.iter().zip(d) {
-            if let Some(v) = v {
-                out.values.insert(format!("maw_rms_{name}"), v);
-            }
-        }
-        if let [Some(s), Some(i), Some(l)] = d {
-            out.values.insert("maw_intermediate_excess".into(), i - s.max(l));
-        }
-        if let Some(p) = &scene {
-            for (name, v) in names.iter().zip(rms_by_regime(&main, p, p)) {
-                if let Some(v) = v {
-                    out.values.insert(format!("scene_rms_{name}"), v);
-                }
-            }
-        }
-        out.notes.push(format!(
-            "Regimes of the dissertation's parameters: gross slip for cot γ < {:.3}, initial stick for cot γ > {:.3}.",
-            1.0 / diss.gross_slip_tan(),
-            1.0 / diss.stick_onset_tan()
+    // Curves.
+    let xs: Vec<f64> = (0..=200).map(|i| 0.05 + 10.0 * f64::from(i) / 200.0).collect();
+    let curve = |p: &MawParams| xs.iter().map(|&c| p.beta(c).map_or(f64::NAN, |o| o.beta)).collect::<Vec<_>>();
+    out.curves.push(Curve::line("Maw, η = 1.015, e = 0.8, μ = 0.18, β_x = 3.02", xs.clone(), curve(&diss)));
+    if let Some(p) = &scene {
+        out.curves.push(Curve::line(
+            format!("Maw, scene: η = {:.3}, e = {:.2}, μ = {:.3}, β_x = {:.2}", p.eta, p.e, p.mu, p.beta_x),
+            xs.clone(),
+            curve(p),
         ));
-        out.notes.push(format!(
-            "β at cot γ = {:?}: {:?} ± {:?} (se)",
-            main.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
-            main.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
-            main.points.iter().map(|q| (q.se.unwrap_or(f64::NAN) * 1e3).round() / 1e3).collect::<Vec<_>>()
-        ));
-        // The literal reading against the dissertation's parameter set, region by region.
-        if !lit.is_empty() {
-            let l = ch4::series(&lit, ch4::LITERAL, "beta", "beta literal", "β");
-            let r = rms_by_regime(&l, &diss, &diss);
-            for (name, v) in names.iter().zip(r) {
-                if let Some(v) = v {
-                    out.values.insert(format!("maw_rms_{name}_lit"), v);
-                }
-            }
-            let f = |v: Option<f64>| v.map_or("−".into(), |v| format!("{v:.3}"));
-            out.notes.push(format!(
-                "Literal reading (`SurfaceReading::literal_ch4`, {} impacts; the entries judge the present reading): \
-                 noise-corrected rms of (mean β − Maw, dissertation's parameters) small {}, intermediate {}, large {}.",
-                lit.len(),
-                f(r[0]),
-                f(r[1]),
-                f(r[2])
-            ));
-            out.series.push(l);
-        }
-        out.series.push(main);
-        Ok(out)
     }
+    // Regions and residuals.
+    let names = ["small", "intermediate", "large"];
+    // Noise-corrected rms residuals (rms_by_regime); at quick fidelity the large-cot means are
+    // noisy and their entries say so (`quick_inconclusive` in the reference data).
+    let d = rms_by_regime(&main, &diss, &diss);
+    for (name, v) in names.iter().zip(d) {
+        if let Some(v) = v {
+            out.values.insert(format!("maw_rms_{name}"), v);
+        }
+    }
+    if let [Some(s), Some(i), Some(l)] = d {
+        out.values.insert("maw_intermediate_excess".into(), i - s.max(l));
+    }
+    if let Some(p) = &scene {
+        for (name, v) in names.iter().zip(rms_by_regime(&main, p, p)) {
+            if let Some(v) = v {
+                out.values.insert(format!("scene_rms_{name}"), v);
+            }
+        }
+    }
+    out.notes.push(format!(
+        "Regimes of the dissertation's parameters: gross slip for cot γ < {:.3}, initial stick for cot γ > {:.3}.",
+        1.0 / diss.gross_slip_tan(),
+        1.0 / diss.stick_onset_tan()
+    ));
+    out.notes.push(format!(
+        "β at cot γ = {:?}: {:?} ± {:?} (se)",
+        main.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        main.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        main.points.iter().map(|q| (q.se.unwrap_or(f64::NAN) * 1e3).round() / 1e3).collect::<Vec<_>>()
+    ));
+    out.series.push(main);
+    Ok(out)
 }

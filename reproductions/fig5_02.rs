@@ -62,16 +62,23 @@
 //! with increasing Ψ₁"), the entry the quick tier can resolve; `stiff_runs_completing`: the
 //! fraction of the stiff sweep's impacts that complete; the peak entries need the full sweep.
 //!
-//! **Literal reading (full fidelity, a variant).** The sweep `lit_soft`
-//! (`shared::ch5::literal_plan`: `SurfaceReading::literal_ch5`, the reading Ch. 5's words
-//! support, at the 12 Ψ₁ × 100 samples) runs beside the present reading's; it is reported as
-//! `e_max_lit`, `psi1_peak_lit` and the series `e literal`, and the entries still judge the
-//! present reading until Chs 4–5 move to the literal reading together. `sens_ch5`'s `lit` cells
-//! share its runs at Ψ₁ = 1, 3, 4.5, 6, 10 × 8 samples.
+//! **Readings of the surfaces (since 2026-12-22).** The entries on the |v| = 0.1 c sweep judge
+//! the literal reading's (`shared::ch5::MAIN_SOFT` = `lit_soft`: `SurfaceReading::literal_ch5`,
+//! the reading Ch. 5's words support, in the stiff reading of the spring constants; 12 Ψ₁ × 100
+//! samples at full, `shared::ch5::QUICK_PSI1` × 3 at quick); the present reading's sweep above
+//! (`stiff`) is the variant `present` at full fidelity (values `<name>_present`) and the baseline
+//! of the Ch. 5.4 variants (`vn`, `slow`, `small`, `ext`), which are built on it. `sens_ch5`'s
+//! `lit` cells share the literal runs at Ψ₁ = 1, 3, 4.5, 6, 10 × 8 samples.
 //!
-//! **Fidelities.** quick: the bond-length probe (2 failing runs, ≈ 3 s) and the stiff sweep at
-//! `shared::ch5::QUICK_PSI1` = 0.5, 2, 4.5, 10 × 3 lattices (≈ 20 s of CPU); full: the stiff sweep at
-//! `FULL_PSI1` (12 angles) × 100 lattices and the Ch. 5.4
+//! **Literal reading, measured (2026-12-22, `restitution run fig5_02 --full` on the committed
+//! cache; 1200 impacts, none failed, 2.7 s of CPU each).** The mean e rises monotonically from
+//! 0.619 (Ψ₁ = 0.25) to 0.915 ± 0.026 (Ψ₁ = 10): no interior peak and no e > 1 in the mean
+//! (`e_max`, `psi1_at_e_peak`: declared deviations); Eq. 5.5 with e_α = 0.95 lies +0.21 above the
+//! data. μ is small and falls with Ψ₁ (fig5_04).
+//!
+//! **Fidelities.** quick: the bond-length probe (2 failing runs, ≈ 3 s) and the literal sweep at
+//! `shared::ch5::QUICK_PSI1` = 0.5, 2, 4.5, 10 × 3 samples (≈ 35 s of CPU); full: the literal and
+//! the present sweeps at `FULL_PSI1` (12 angles) × 100 samples and the Ch. 5.4
 //! variants in the stiff reading with [`VARIANT_SAMPLES`] lattices per angle (our choice; the
 //! text gives no count): fixed v_n = 0.1 c at the angles where the slide v_t t_c (t_c ≈ 25 R/c)
 //! stays on the 8R wall (Ψ₁ ≤ 2), the 400 + 2000 system, and |v| = 0.01 c; and `EXT_PSI1`
@@ -79,7 +86,9 @@
 //!
 //! **Reference data:** `reference-data/fig5_02.json`.
 
-use super::shared::ch5::{self as c5, Reading, E_ALPHA, NU_DISSERTATION, NU_OURS, POINTS, SOFT, SPEED, STIFF};
+use super::shared::ch5::{
+    self as c5, Reading, E_ALPHA, MAIN_SOFT, NU_DISSERTATION, NU_OURS, POINTS, SOFT, SPEED, STIFF,
+};
 use crate::harness::{
     Curve, FailureBound, Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec,
 };
@@ -142,8 +151,8 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        let mut runs = c5::stiff_plan(cfg);
-        runs.extend(c5::literal_plan(cfg, ("soft", SOFT)));
+        let mut runs = c5::literal_plan(cfg, ("soft", SOFT));
+        runs.extend(c5::stiff_plan(cfg));
         // The bond-length reading's failure, tested at both fidelities.
         runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
         if cfg.fidelity == Fidelity::Full {
@@ -175,42 +184,25 @@ impl Reproduction for Case {
         Some(1.68 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "Ψ₁ = tan γ".into(),
-                y_label: "e".into(),
-                series: vec!["e stiff".into(), "e stiff beyond the sweep".into(), "e literal".into()],
-                ..Default::default()
-            },
+        let mut out = sweep_values(runs, MAIN_SOFT, "soft wall, |v| = 0.1 c, literal reading");
+        out.plot = PlotSpec {
+            x_label: "Ψ₁ = tan γ".into(),
+            y_label: "e".into(),
+            series: vec!["e".into(), "e (present)".into(), "e stiff beyond the sweep".into()],
             ..Default::default()
         };
-        c5::literal_values(&mut out, runs, "soft");
-        for (prefix, what) in [
-            (STIFF, "soft wall, |v| = 0.1 c, stiff reading"),
-            ("probe", "soft wall, |v| = 0.1 c, bond-length reading (probe)"),
-        ] {
-            out.notes.push(c5::failure_note(what, &c5::tally(runs, prefix)));
+        // The present reading, a named variant (full fidelity), and the baseline of the Ch. 5.4
+        // variants below (they are built on it).
+        if c5::tally(runs, STIFF).0 + c5::tally(runs, STIFF).1 > 0 {
+            let present = sweep_values(runs, STIFF, "soft wall, |v| = 0.1 c, present reading");
+            super::shared::merge_variant(&mut out, present, c5::PRESENT_NAME);
         }
+        out.notes
+            .push(c5::failure_note("soft wall, |v| = 0.1 c, bond-length reading (probe)", &c5::tally(runs, "probe")));
         if let Some(f) = completing(runs, "probe") {
             out.values.insert("soft_runs_completing".into(), f);
         }
-        if let Some(f) = completing(runs, STIFF) {
-            out.values.insert("stiff_runs_completing".into(), f);
-        }
         // Failures of the Ch. 5.4 variants are findings too; they are counted in their notes below.
-        let e_all = c5::series(runs, STIFF, "e", "e stiff");
-        let at = |x: f64| e_all.points.iter().find(|p| p.x == x).map(|p| p.mean);
-        match (at(RISE.0), at(RISE.1)) {
-            (Some(a), Some(b)) => {
-                out.values.insert("e_rise".into(), b - a);
-            }
-            _ => {
-                out.pending.insert(
-                    "e_rise".into(),
-                    format!("no successful stiff-reading run at Ψ₁ = {} or {}", RISE.0, RISE.1),
-                );
-            }
-        }
         let main = c5::sweep(runs, STIFF);
         let peak_of = |s: &c5::Sweep| c5::peak(&s.e).map(|p| p.0);
         // Ch. 5.4: fixed v_n.
@@ -244,7 +236,7 @@ impl Reproduction for Case {
             (slow, m) => {
                 let why = [
                     slow.err().map(|w| format!("|v| = 0.01 c sweep: {w}")),
-                    m.as_ref().err().map(|w| format!("|v| = 0.1 c sweep: {w}")),
+                    m.as_ref().err().map(|w| format!("|v| = 0.1 c sweep, present reading: {w}")),
                 ];
                 let why: Vec<String> = why.into_iter().flatten().collect();
                 out.pending.insert(
@@ -271,7 +263,7 @@ impl Reproduction for Case {
             (small, m) => {
                 let why = [
                     small.err().map(|w| format!("400 + 2000 sweep (full fidelity only): {w}")),
-                    m.as_ref().err().map(|w| format!("800 + 4000 sweep: {w}")),
+                    m.as_ref().err().map(|w| format!("800 + 4000 sweep, present reading: {w}")),
                 ];
                 let why: Vec<String> = why.into_iter().flatten().collect();
                 out.pending.insert("small_system_similar".into(), why.join("; "));
@@ -301,40 +293,67 @@ impl Reproduction for Case {
                 out.notes.push(c5::failure_note(what, &t));
             }
         }
-        let s = match main {
-            Ok(s) => s,
-            Err(why) => {
-                for k in SWEEP_ENTRIES {
-                    out.pending.insert(k.into(), why.clone());
-                }
-                out.series.extend([e_all, c5::series(runs, STIFF, "mu", "mu stiff")]);
-                return Ok(out);
-            }
-        };
-        if let Some((x, y)) = c5::peak(&s.e) {
-            out.values.insert("e_max".into(), y);
-            out.values.insert("psi1_at_e_peak".into(), x);
-            out.discrete.insert("psi1_at_e_peak".into());
-        }
-        let data: Vec<(f64, f64, f64)> = s.angles.clone();
-        for (nu, which) in [(NU_DISSERTATION, "dissertation's"), (NU_OURS, "our lattice's")] {
-            let curve = c5::cor_curve(&s, nu, |_, _| Some(E_ALPHA));
-            if let Some(d) = c5::mean_difference(&curve, &data) {
-                let key = if nu == NU_DISSERTATION {
-                    "theory_minus_data".to_string()
-                } else {
-                    format!("theory_minus_data_nu{nu}")
-                };
-                out.values.insert(key, d);
-                out.notes.push(format!("Eq. 5.5 (e_α = {E_ALPHA}, |x_c − x_a| = 0.55 R) with the {which} ν = {nu}: mean e_theory − e_data = {d:+.3}."));
-            }
-            out.curves.push(Curve::line(format!("Eq. 5.5, e_α = {E_ALPHA}, ν = {nu}"), curve.0, curve.1));
-        }
-        let a = c5::half_length_series(runs, STIFF, "contact half-length stiff");
-        if let Some(p) = a.points.first() {
-            out.values.insert("contact_half_length_first".into(), p.mean);
-        }
-        out.series.extend([s.e, s.mu, s.t_contact, a]);
         Ok(out)
     }
+}
+
+/// The values of one soft-wall sweep at |v| = 0.1 c (`prefix`: [`MAIN_SOFT`] or [`STIFF`]):
+/// `stiff_runs_completing`, `e_rise`, the peak, Eq. 5.5 against it, the contact size.
+fn sweep_values(runs: &[RunResult], prefix: &str, what: &str) -> Outcome {
+    let mut out = Outcome::default();
+    out.notes.push(c5::failure_note(what, &c5::tally(runs, prefix)));
+    if let Some(f) = completing(runs, prefix) {
+        out.values.insert("stiff_runs_completing".into(), f);
+    }
+    let e_all = c5::series(runs, prefix, "e", "e");
+    let at = |x: f64| e_all.points.iter().find(|p| p.x == x).map(|p| p.mean);
+    match (at(RISE.0), at(RISE.1)) {
+        (Some(a), Some(b)) => {
+            out.values.insert("e_rise".into(), b - a);
+        }
+        _ => {
+            out.pending.insert("e_rise".into(), format!("no successful run at Ψ₁ = {} or {}", RISE.0, RISE.1));
+        }
+    }
+    let s = match c5::sweep(runs, prefix) {
+        Ok(s) => s,
+        Err(why) => {
+            for k in SWEEP_ENTRIES {
+                out.pending.insert(k.into(), why.clone());
+            }
+            out.series.extend([e_all, c5::series(runs, prefix, "mu", "mu")]);
+            return out;
+        }
+    };
+    if let Some((x, y)) = c5::peak(&s.e) {
+        out.values.insert("e_max".into(), y);
+        out.values.insert("psi1_at_e_peak".into(), x);
+        out.discrete.insert("psi1_at_e_peak".into());
+        out.notes.push(format!(
+            "Largest mean e {y:.3} at Ψ₁ = {x}; mean e per Ψ₁: {}.",
+            s.e.points.iter().map(|p| format!("{}: {:.3}", p.x, p.mean)).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    let data: Vec<(f64, f64, f64)> = s.angles.clone();
+    for (nu, which) in [(NU_DISSERTATION, "dissertation's"), (NU_OURS, "our lattice's")] {
+        let curve = c5::cor_curve(&s, nu, |_, _| Some(E_ALPHA));
+        if let Some(d) = c5::mean_difference(&curve, &data) {
+            let key = if nu == NU_DISSERTATION {
+                "theory_minus_data".to_string()
+            } else {
+                format!("theory_minus_data_nu{nu}")
+            };
+            out.values.insert(key, d);
+            out.notes.push(format!(
+                "Eq. 5.5 (e_α = {E_ALPHA}, |x_c − x_a| = 0.55 R) with the {which} ν = {nu}: mean e_theory − e_data = {d:+.3}."
+            ));
+        }
+        out.curves.push(Curve::line(format!("Eq. 5.5, e_α = {E_ALPHA}, ν = {nu}"), curve.0, curve.1));
+    }
+    let a = c5::half_length_series(runs, prefix, "contact half-length");
+    if let Some(p) = a.points.first() {
+        out.values.insert("contact_half_length_first".into(), p.mean);
+    }
+    out.series.extend([s.e, s.mu, s.t_contact, a]);
+    out
 }

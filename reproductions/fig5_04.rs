@@ -3,8 +3,8 @@
 //! **Claim.** "Figure 5.4 shows μ has a peak around Ψ₁ = 3.0"; Eq. 5.10 with the fitting
 //! parameters ζ = 0.397 and η_tρ = 0.163 c/R "reproduces our numerical result".
 //!
-//! **Simulated.** The soft-wall sweep of Fig. 5.2 in the stiff reading (pool `ch5`,
-//! `shared::ch5::stiff_plan`; scene, readings and status in `fig5_02`'s module docs): μ = |J·t|/|J·n| with J the wall's impulse on the disk
+//! **Simulated.** The soft-wall sweeps of Fig. 5.2 in the stiff reading (pool `ch5`,
+//! `shared::ch5::literal_plan` and `stiff_plan`; scene, readings and status in `fig5_02`'s module docs): μ = |J·t|/|J·n| with J the wall's impulse on the disk
 //! (observable `mu`).
 //!
 //! **Fit.** `fit::theory_fits::friction_eq5_10`: ζ and η_tρ of Eq. 5.10,
@@ -26,11 +26,16 @@
 //! a plateau more than a peak); the Eq. 5.10 fit gives ζ = 2.0, η_tρ = 0.254 c/R with χ²/dof = 61
 //! (known deviations: the fitted curve peaks near Ψ₁ = 4.5 and falls where the data level off).
 //!
-//! **Fidelities.** As `fig5_02` (the same runs).
+//! **Fidelities.** As `fig5_02` (the same runs): quick the literal sweep at 4 Ψ₁ × 3 samples.
 //!
-//! **Literal reading (full fidelity, a variant).** The soft-wall sweep of
-//! `shared::ch5::literal_plan` (fig5_02's): its μ peak as `mu_max_lit` and `psi1_at_mu_peak_lit`,
-//! and the series `mu literal`; the entries judge the present reading's sweep.
+//! **Readings of the surfaces (since 2026-12-22).** The entries judge the literal reading's
+//! soft-wall sweep (`shared::ch5::MAIN_SOFT`, fig5_02's); the present reading's sweep described
+//! above is the variant `present` (full fidelity, values `<name>_present`). Measured (2026-12-22,
+//! `restitution run fig5_04 --full` on the committed cache, 1200 impacts): the mean μ falls
+//! monotonically from 0.064 at Ψ₁ = 0.25 to 0.013 at Ψ₁ = 10, no peak (`psi1_at_mu_peak` = 0.25, a
+//! declared deviation); Eq. 5.10 fits ζ = 0.197 ± 0.014, η_tρ = 0.026 ± 0.002 c/R (χ²/dof = 64).
+//! The literal wall, the convex hull's top with a few long facets, grips the disk little, as in
+//! Ch. 4 (fig4_06: μ0 = 0.004).
 //!
 //! **Reference data:** `reference-data/fig5_04.json`.
 
@@ -60,8 +65,8 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        let mut runs = c5::stiff_plan(cfg);
-        runs.extend(c5::literal_plan(cfg, ("soft", c5::SOFT)));
+        let mut runs = c5::literal_plan(cfg, ("soft", c5::SOFT));
+        runs.extend(c5::stiff_plan(cfg));
         runs
     }
 
@@ -70,86 +75,89 @@ impl Reproduction for Case {
         Some(0.0)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "Ψ₁ = tan γ".into(),
-                y_label: "μ".into(),
-                series: vec!["mu stiff".into(), "mu literal".into()],
-                ..Default::default()
-            },
+        let mut out = mu_values(runs, c5::MAIN_SOFT);
+        out.plot = PlotSpec {
+            x_label: "Ψ₁ = tan γ".into(),
+            y_label: "μ".into(),
+            series: vec!["mu".into(), "mu (present)".into()],
             ..Default::default()
         };
-        // The literal reading's sweep (full only; fig5_02 runs it): its μ peak, as values.
-        let lit = c5::series(runs, &format!("{}_soft", c5::LITERAL), "mu", "mu literal");
-        if let Some((x, m)) = c5::peak(&lit) {
-            out.values.insert("mu_max_lit".into(), m);
-            out.values.insert("psi1_at_mu_peak_lit".into(), x);
-            out.notes.push(format!(
-                "Literal reading (`SurfaceReading::literal_ch5`, the sweep of fig5_02's `e_max_lit`; the entries judge \
-                 the present reading): largest mean μ {m:.3} at Ψ₁ = {x}; mean μ per Ψ₁: {}.",
-                lit.points.iter().map(|p| format!("{}: {:.3}", p.x, p.mean)).collect::<Vec<_>>().join(", ")
-            ));
-            out.series.push(lit);
+        // The present reading, a named variant (full fidelity).
+        let (ok, failed, ..) = c5::tally(runs, c5::STIFF);
+        if ok + failed > 0 {
+            super::shared::merge_variant(&mut out, mu_values(runs, c5::STIFF), c5::PRESENT_NAME);
         }
-        let s = match c5::sweep(runs, c5::STIFF) {
-            Ok(s) => s,
-            Err(why) => {
-                for k in ["psi1_at_mu_peak", "zeta", "eta_t_rho"] {
-                    out.pending.insert(k.into(), why.clone());
-                }
-                out.series.push(c5::series(runs, c5::STIFF, "mu", "mu stiff"));
-                return Ok(out);
-            }
-        };
-        if let Some((x, _)) = c5::peak(&s.mu) {
-            out.values.insert("psi1_at_mu_peak".into(), x);
-            out.discrete.insert("psi1_at_mu_peak".into());
-        }
-        let pts: Vec<(f64, f64, f64, f64)> = s
-            .angles
-            .iter()
-            .filter(|a| a.0 > 0.0)
-            .filter_map(|&(x, e, mu)| {
-                let se = s.mu.points.iter().find(|p| p.x == x)?.se?;
-                Some((x, mu, se, e))
-            })
-            .collect();
-        let (psi, mu, se, e): (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) =
-            pts.iter().fold((vec![], vec![], vec![], vec![]), |mut v, p| {
-                v.0.push(p.0);
-                v.1.push(p.1);
-                v.2.push(p.2);
-                v.3.push(p.3);
-                v
-            });
-        let curve = |zeta: f64, eta: f64| -> Vec<f64> {
-            psi.iter()
-                .zip(&e)
-                .map(|(&p, &ei)| louge_tilt::friction_eq5_10(p, SPEED, zeta, eta, ei).unwrap_or(f64::NAN))
-                .collect()
-        };
-        match friction_eq5_10(&psi, &mu, Some(&se), &e, SPEED, None) {
-            Ok(f) => {
-                let (z, h) = (&f.params[0], &f.params[1]);
-                out.fits.insert("zeta".into(), FitParam { value: z.value, stderr: z.stderr });
-                out.fits.insert("eta_t_rho".into(), FitParam { value: h.value, stderr: h.stderr });
-                out.notes.push(format!(
-                    "Eq. 5.10 fit: ζ = {:.3} ± {:.3}, η_tρ = {:.4} ± {:.4} c/R, χ²/dof = {}.",
-                    z.value,
-                    z.stderr,
-                    h.value,
-                    h.stderr,
-                    f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
-                ));
-                out.curves.push(Curve::line("Eq. 5.10 (fit)", psi.clone(), curve(z.value, h.value)));
-            }
-            Err(err) => {
-                out.pending.insert("zeta".into(), format!("Eq. 5.10 fit failed: {err}"));
-                out.pending.insert("eta_t_rho".into(), format!("Eq. 5.10 fit failed: {err}"));
-            }
-        }
-        out.curves.push(Curve::line("Eq. 5.10, ζ = 0.397, η_tρ = 0.163 c/R", psi.clone(), curve(0.397, 0.163)));
-        out.series.extend([s.mu, s.e]);
         Ok(out)
     }
+}
+
+/// The μ peak and the Eq. 5.10 fit of one soft-wall sweep (`prefix`: `shared::ch5::MAIN_SOFT`
+/// or `STIFF`).
+fn mu_values(runs: &[RunResult], prefix: &str) -> Outcome {
+    let mut out = Outcome::default();
+    let s = match c5::sweep(runs, prefix) {
+        Ok(s) => s,
+        Err(why) => {
+            for k in ["psi1_at_mu_peak", "zeta", "eta_t_rho"] {
+                out.pending.insert(k.into(), why.clone());
+            }
+            out.series.push(c5::series(runs, prefix, "mu", "mu"));
+            return out;
+        }
+    };
+    if let Some((x, m)) = c5::peak(&s.mu) {
+        out.values.insert("psi1_at_mu_peak".into(), x);
+        out.values.insert("mu_max".into(), m);
+        out.discrete.insert("psi1_at_mu_peak".into());
+        out.notes.push(format!(
+            "Largest mean μ {m:.3} at Ψ₁ = {x}; mean μ per Ψ₁: {}.",
+            s.mu.points.iter().map(|p| format!("{}: {:.3}", p.x, p.mean)).collect::<Vec<_>>().join(", ")
+        ));
+    }
+    let pts: Vec<(f64, f64, f64, f64)> = s
+        .angles
+        .iter()
+        .filter(|a| a.0 > 0.0)
+        .filter_map(|&(x, e, mu)| {
+            let se = s.mu.points.iter().find(|p| p.x == x)?.se?;
+            Some((x, mu, se, e))
+        })
+        .collect();
+    let (psi, mu, se, e): (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) =
+        pts.iter().fold((vec![], vec![], vec![], vec![]), |mut v, p| {
+            v.0.push(p.0);
+            v.1.push(p.1);
+            v.2.push(p.2);
+            v.3.push(p.3);
+            v
+        });
+    let curve = |zeta: f64, eta: f64| -> Vec<f64> {
+        psi.iter()
+            .zip(&e)
+            .map(|(&p, &ei)| louge_tilt::friction_eq5_10(p, SPEED, zeta, eta, ei).unwrap_or(f64::NAN))
+            .collect()
+    };
+    match friction_eq5_10(&psi, &mu, Some(&se), &e, SPEED, None) {
+        Ok(f) => {
+            let (z, h) = (&f.params[0], &f.params[1]);
+            out.fits.insert("zeta".into(), FitParam { value: z.value, stderr: z.stderr });
+            out.fits.insert("eta_t_rho".into(), FitParam { value: h.value, stderr: h.stderr });
+            out.notes.push(format!(
+                "Eq. 5.10 fit: ζ = {:.3} ± {:.3}, η_tρ = {:.4} ± {:.4} c/R, χ²/dof = {}.",
+                z.value,
+                z.stderr,
+                h.value,
+                h.stderr,
+                f.reduced_chi2.map_or("-".into(), |c| format!("{c:.2}"))
+            ));
+            out.curves.push(Curve::line("Eq. 5.10 (fit)", psi.clone(), curve(z.value, h.value)));
+        }
+        Err(err) => {
+            out.pending.insert("zeta".into(), format!("Eq. 5.10 fit failed: {err}"));
+            out.pending.insert("eta_t_rho".into(), format!("Eq. 5.10 fit failed: {err}"));
+        }
+    }
+    out.curves.push(Curve::line("Eq. 5.10, ζ = 0.397, η_tρ = 0.163 c/R", psi.clone(), curve(0.397, 0.163)));
+    out.series.extend([s.mu, s.e]);
+    out
 }

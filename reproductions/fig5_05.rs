@@ -16,7 +16,20 @@
 //! the highest wall point, the contact centred on the wall. e = −v_n(t_f)/v_n(0) (observable `e`);
 //! μ is kept as a series (the caption's quantity).
 //!
-//! **Full fidelity (commits 9bad7907 and ad95416e, `restitution run fig5_05 --full`, 1800 runs, 4570 s of summed
+//! **Readings of the surfaces (since 2026-12-22).** The entries judge the literal reading's sweep
+//! (`lit_hard`, `shared::ch5::literal_run`: `SurfaceReading::literal_ch5`, the reading Ch. 5's
+//! words support, in the stiff reading of the spring constants); the present reading's (`hard`,
+//! the surfaces every run used before 2026-12-21) is the variant `present` at full fidelity
+//! (values `<name>_present`).
+//!
+//! **Literal reading, measured (2026-12-22, `restitution run fig5_05 --full`, 12 Ψ₁ × 100
+//! samples, 0 of 1200 failed, 4271 s of summed run time, 3.6 s an impact).** The mean e is almost
+//! constant, 0.894 at Ψ₁ = 0.25, 0.94 from Ψ₁ = 2 to 6, 0.971 ± 0.020 at Ψ₁ = 10, and never reaches
+//! 1: `e_spread_below_4` = 0.047 (reproduced), `e_max` = 0.971 (inconclusive against e > 1),
+//! `psi1_cross_one` = +∞ (a declared deviation). μ ≈ 0.01 at every angle. `sens_ch5` attributes
+//! the present reading's e > 1 to the chain-topped wall with vertex ends (+0.90 on e_max).
+//!
+//! **Present reading, full fidelity (commits 9bad7907 and ad95416e, `restitution run fig5_05 --full`, 1800 runs, 4570 s of summed
 //! run time).** 2 runs stop with an energy error above 1 %. The mean e is 0.92 at Ψ₁ = 0.25 and
 //! 0.5, 0.95 at 1, reaches 1 at Ψ₁ = 1.56 and rises steadily to 1.95 ± 0.06 at Ψ₁ = 10 (400
 //! lattices; the 100 of commit 9bad7907 gave 2.11 ± 0.14); the lattice-to-lattice sd grows from 0.1 to 1.3.
@@ -50,15 +63,23 @@
 //! machine); `e_spread_below_4` 0.119 against 0.11, the pending `e_max` and `psi1_cross_one` still
 //! pending.
 //!
-//! **Fidelities.** quick: Ψ₁ = 1, 2, 3 × 4 samples and 4.5, 6, 8 × 2 samples (≈ 2 s an impact,
-//! ≈ 35 s of CPU; its entries read what their bootstrap intervals support);
-//! full: Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`) × 100 samples, and 200, 300,
-//! 400 at Ψ₁ = 6, 8, 10 ([`full_samples`], from the measured spread) = 1800 impacts; the first
-//! 1200 took 2770 s of summed run time (commit 9bad7907, two processes on the 2 cores).
+//! **Fidelities.** quick: the literal reading at Ψ₁ = 1, 2, 3 × 4 samples and 4.5, 6, 8 × 2
+//! samples (≈ 5 s an impact, ≈ 90 s of CPU; its entries read what their bootstrap intervals
+//! support); full: the literal reading at Ψ₁ = 0.25 … 10 (12 angles, `shared::ch5::FULL_PSI1`)
+//! × 100 samples (the dissertation's count; its se at Ψ₁ = 10 is 0.030, below the present
+//! reading's 0.07 target, so no more are needed), and the present reading at the same angles ×
+//! 100 samples and 200, 300, 400 at Ψ₁ = 6, 8, 10 ([`full_samples`], from the measured spread)
+//! = 1800 impacts; its first 1200 took 2770 s of summed run time (commit 9bad7907, two processes
+//! on the 2 cores).
 //!
 //! **Reference data:** `reference-data/fig5_05.json`.
 
 use super::shared::ch5::{self as c5, Reading, HARD, SPEED};
+
+/// Label prefix of the judged sweep: the literal reading's (`shared::ch5::literal_run`).
+const MAIN: &str = "lit_hard";
+/// Label prefix of the present reading's sweep (the variant `present`).
+const PRESENT: &str = "hard";
 use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// The reading of the spring constants (`shared::ch5::Reading`): the stiff reading, as Figs 5.2,
@@ -109,85 +130,44 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        psi1(cfg)
-            .into_iter()
-            .flat_map(|(p, n)| (0..n).map(move |k| (p, k)))
-            .map(|(p, k)| c5::run_in(READING, "hard", (HARD, p, SPEED), c5::POINTS, k, cfg))
-            .collect()
-    }
-
-    /// Full tier when not cached: the full run's 4570 s / 1800 ≈ 2.5 s an impact (module doc).
-    fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(2.5 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
-    }
-    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
-        let mut out = Outcome {
-            plot: PlotSpec {
-                x_label: "Ψ₁ = tan γ".into(),
-                y_label: "e".into(),
-                series: vec!["e hard wall".into()],
-                ..Default::default()
-            },
-            ..Default::default()
+        // The judged sweep: the literal reading, at the quick tier's (Ψ₁, samples) or at
+        // `shared::ch5::FULL_PSI1` × 100.
+        let mut runs: Vec<RunSpec> = match cfg.fidelity {
+            Fidelity::Quick => psi1(cfg)
+                .into_iter()
+                .flat_map(|(p, n)| (0..n).map(move |k| c5::literal_run(cfg, ("hard", HARD), p, k)))
+                .collect(),
+            Fidelity::Full => c5::literal_plan(cfg, ("hard", HARD)),
         };
-        let e = c5::series(runs, "hard", "e", "e hard wall");
-        out.series.push(c5::series(runs, "hard", "mu", "mu hard wall"));
-        out.series.push(c5::series(runs, "hard", "t_contact", "t_contact hard wall"));
-        let t = c5::tally(runs, "hard");
-        if t.1 > 0 {
-            out.notes.push(c5::failure_note("hard wall", &t));
-        }
-        let m = c5::means(&e);
-        let put = |out: &mut Outcome, name: &str, value: f64, what: String| {
-            out.values.insert(name.into(), value);
-            out.notes.push(format!("{name} = {value:.3}: {what}"));
-        };
-        if let Some((x, y)) = c5::peak(&e) {
-            put(&mut out, "e_max", y, format!("largest mean e, at Ψ₁ = {x}"));
-        }
-        let low: Vec<(f64, f64)> = m.iter().copied().filter(|p| p.0 < 4.0).collect();
-        if low.len() >= 2 {
-            let hi = low.iter().fold(f64::NEG_INFINITY, |a, p| a.max(p.1));
-            let lo = low.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
-            put(
-                &mut out,
-                "e_spread_below_4",
-                hi - lo,
-                format!("max − min of the mean e over Ψ₁ < 4: {lo:.3} … {hi:.3}"),
+        // The present reading, a named variant (full fidelity).
+        if cfg.fidelity == Fidelity::Full {
+            runs.extend(
+                psi1(cfg)
+                    .into_iter()
+                    .flat_map(|(p, n)| (0..n).map(move |k| (p, k)))
+                    .map(|(p, k)| c5::run_in(READING, PRESENT, (HARD, p, SPEED), c5::POINTS, k, cfg)),
             );
         }
-        let cross = m.windows(2).find(|w| w[0].1 < 1.0 && w[1].1 >= 1.0).map(|w| {
-            let ((x0, y0), (x1, y1)) = (w[0], w[1]);
-            (x0 + (1.0 - y0) * (x1 - x0) / (y1 - y0), [x0, x1])
-        });
-        match (m.first(), cross) {
-            (Some(f), _) if f.1 >= 1.0 => {
-                put(&mut out, "psi1_cross_one", f.0, "the first angle already has e ≥ 1".into())
-            }
-            (_, Some((x, xs))) => {
-                put(&mut out, "psi1_cross_one", x, format!("interpolated between Ψ₁ = {} and {}", xs[0], xs[1]))
-            }
-            _ => {
-                // The claim fails: e never reaches 1 on the angles run.
-                let max = m.iter().map(|p| p.1).fold(f64::NAN, f64::max);
-                put(
-                    &mut out,
-                    "psi1_cross_one",
-                    f64::INFINITY,
-                    format!("the mean e stays below 1 at every Ψ₁ run (largest mean {max:.3}): no crossing"),
-                );
-            }
+        runs
+    }
+
+    /// Full tier when not cached: the full run's 8841 s / 3000 ≈ 2.95 s an impact (module doc).
+    fn full_cost_estimate_s(&self) -> Option<f64> {
+        Some(2.95 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+    }
+    fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+        let mut out = hard_values(runs, MAIN);
+        out.plot = PlotSpec {
+            x_label: "Ψ₁ = tan γ".into(),
+            y_label: "e".into(),
+            series: vec!["e hard wall".into(), "e hard wall (present)".into()],
+            ..Default::default()
+        };
+        // The present reading, a named variant (full fidelity).
+        let (ok, failed, ..) = c5::tally(runs, PRESENT);
+        if ok + failed > 0 {
+            super::shared::merge_variant(&mut out, hard_values(runs, PRESENT), c5::PRESENT_NAME);
         }
-        let a = c5::half_length_series(runs, "hard", "contact half-length hard wall");
-        if let Some(p) = a.points.first() {
-            out.values.insert("contact_half_length_first".into(), p.mean);
-        }
-        out.notes.push(format!(
-            "Contact half-length √(2R(R − lowest centre height)) (Eq. 5.2's parabola; Ch. 5.2 uses |x_c − x_a| = 0.55 R): {}.",
-            a.points.iter().map(|p| format!("{:.2} R at Ψ₁ = {}", p.mean, p.x)).collect::<Vec<_>>().join(", ")
-        ));
-        out.series.push(a);
-        out.series.insert(0, e);
         out.notes.push(
             "Fig. 5.5's caption reads 'The relation between Ψ1 and μ in the case of hard wall'; the text (Ch. 5.4) \
              describes e. The case follows the text; μ is kept as the series `mu hard wall`."
@@ -195,4 +175,61 @@ impl Reproduction for Case {
         );
         Ok(out)
     }
+}
+
+/// The values of one hard-wall sweep (`prefix`: [`MAIN`] or [`PRESENT`]).
+fn hard_values(runs: &[RunResult], prefix: &str) -> Outcome {
+    let mut out = Outcome::default();
+    let e = c5::series(runs, prefix, "e", "e hard wall");
+    out.series.push(c5::series(runs, prefix, "mu", "mu hard wall"));
+    out.series.push(c5::series(runs, prefix, "t_contact", "t_contact hard wall"));
+    let t = c5::tally(runs, prefix);
+    if t.1 > 0 {
+        out.notes.push(c5::failure_note("hard wall", &t));
+    }
+    let m = c5::means(&e);
+    let put = |out: &mut Outcome, name: &str, value: f64, what: String| {
+        out.values.insert(name.into(), value);
+        out.notes.push(format!("{name} = {value:.3}: {what}"));
+    };
+    if let Some((x, y)) = c5::peak(&e) {
+        put(&mut out, "e_max", y, format!("largest mean e, at Ψ₁ = {x}"));
+    }
+    let low: Vec<(f64, f64)> = m.iter().copied().filter(|p| p.0 < 4.0).collect();
+    if low.len() >= 2 {
+        let hi = low.iter().fold(f64::NEG_INFINITY, |a, p| a.max(p.1));
+        let lo = low.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
+        put(&mut out, "e_spread_below_4", hi - lo, format!("max − min of the mean e over Ψ₁ < 4: {lo:.3} … {hi:.3}"));
+    }
+    let cross = m.windows(2).find(|w| w[0].1 < 1.0 && w[1].1 >= 1.0).map(|w| {
+        let ((x0, y0), (x1, y1)) = (w[0], w[1]);
+        (x0 + (1.0 - y0) * (x1 - x0) / (y1 - y0), [x0, x1])
+    });
+    match (m.first(), cross) {
+        (Some(f), _) if f.1 >= 1.0 => put(&mut out, "psi1_cross_one", f.0, "the first angle already has e ≥ 1".into()),
+        (_, Some((x, xs))) => {
+            put(&mut out, "psi1_cross_one", x, format!("interpolated between Ψ₁ = {} and {}", xs[0], xs[1]))
+        }
+        _ => {
+            // The claim fails: e never reaches 1 on the angles run.
+            let max = m.iter().map(|p| p.1).fold(f64::NAN, f64::max);
+            put(
+                &mut out,
+                "psi1_cross_one",
+                f64::INFINITY,
+                format!("the mean e stays below 1 at every Ψ₁ run (largest mean {max:.3}): no crossing"),
+            );
+        }
+    }
+    let a = c5::half_length_series(runs, prefix, "contact half-length hard wall");
+    if let Some(p) = a.points.first() {
+        out.values.insert("contact_half_length_first".into(), p.mean);
+    }
+    out.notes.push(format!(
+            "Contact half-length √(2R(R − lowest centre height)) (Eq. 5.2's parabola; Ch. 5.2 uses |x_c − x_a| = 0.55 R): {}.",
+            a.points.iter().map(|p| format!("{:.2} R at Ψ₁ = {}", p.mean, p.x)).collect::<Vec<_>>().join(", ")
+        ));
+    out.series.push(a);
+    out.series.insert(0, e);
+    out
 }

@@ -11,6 +11,13 @@
 //! 1/6). Sample s of base seed b has scene seed 1000 b + s: the disk's and wall's lattices and
 //! roughness differ by sample, and the same samples are used at every angle.
 //!
+//! **Two readings of the surfaces.** The main series [`MAIN`] that the entries of Figs 4.5–4.7
+//! judge is the literal reading ("Readings of the text" below; since 2026-12-22): the same scene
+//! with `SurfaceReading::literal_ch4` applied, on [`FIXED_LATTICES`] fixed lattices with the disk's
+//! roughness redrawn per sample ([`main_plan`]). The series [`PRESENT`] ([`present_plan`]) is the
+//! scene as above, the reading every Ch. 4 run used before 2026-12-21: the variant `present` of
+//! the figures and the baseline of the Ch. 4.4 variants of fig4_05 and fig4_06.
+//!
 //! **Integrator (economy `ch4_velocity_verlet`, commit 06a89d8e).** Velocity Verlet at Δt = 10⁻³ R/c
 //! ([`METHOD`], [`DT`]) instead of Ch. 4.1's 4th-order symplectic Forest–Ruth at the same step:
 //! one force evaluation a step instead of three, ≈ 2.8× less CPU (`restitution bench`,
@@ -132,8 +139,16 @@ pub const POINTS: usize = 1600;
 /// The cot γ range over which e is averaged for Eq 4.3 (Ch. 4.3: "e = 0.8 which is the
 /// approximate mean value of e in the range 2.5 ≤ cot γ ≤ 6").
 pub const E_RANGE: (f64, f64) = (2.5, 6.0);
-/// Label prefix of the main series (rough random disk, 1600 points).
-pub const MAIN: &str = "rough";
+/// Label prefix of the main series, the one the entries of Figs 4.5–4.7 judge: the literal
+/// reading ([`LITERAL`], "Readings of the text" below; since 2026-12-22).
+pub const MAIN: &str = LITERAL;
+/// Label prefix of the present reading's series (`SurfaceReading::PRESENT`: the rough random
+/// disk of 1600 points as every Ch. 4 run was built before 2026-12-21), kept as the named
+/// variant [`PRESENT_NAME`]; the Ch. 4.4 variants of fig4_05 and fig4_06 (polar sampling,
+/// smooth, triangular, δ, size, square) are built on it and compared with it.
+pub const PRESENT: &str = "rough";
+/// Name of the present reading's variant: its values are `<value>_present`.
+pub const PRESENT_NAME: &str = "present";
 
 /// tan γ of the angle grid. Quick: ten angles from 5.7° to 80.5°, five of them at cot γ ≥ 2.5
 /// (the e average and the large-cot region) and four at cot γ ≤ 1 (Walton's sliding branch).
@@ -193,10 +208,9 @@ pub fn scene_read(cfg: &RunConfig, reading: &presets::SurfaceReading, tan: f64, 
 /// `lit` cell of `sens_ch4`, whose runs it shares).
 pub const LITERAL: &str = "lit";
 
-/// The literal reading's series at every angle of [`tans`] × [`samples`]: Figs 4.5–4.7 on the
-/// reading the text's words support ("Readings of the text" above), run at full fidelity as
-/// a variant of the present reading's main series.
-pub fn literal_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+/// The main series: the literal reading at every angle of [`tans`] × [`samples`], Figs 4.5–4.7
+/// on the reading the text's words support ("Readings of the text" above).
+pub fn main_plan(cfg: &RunConfig) -> Vec<RunSpec> {
     let reading = presets::SurfaceReading::literal_ch4(0);
     let mut runs = vec![];
     for &t in &tans(cfg.fidelity) {
@@ -220,15 +234,21 @@ pub fn run(prefix: &str, tan: f64, s: u64, scene: SceneSpec) -> RunSpec {
     RunSpec { label: format!("{prefix}_t{tan}_s{s}"), coords, job: Job::impact(scene) }
 }
 
-/// The shared plan: the rough 1600-point disk at every angle of [`tans`], [`samples`] each.
-pub fn main_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+/// The present reading's series ([`PRESENT`]): the rough 1600-point disk as built before
+/// 2026-12-21, at every angle of [`tans`], [`samples`] each.
+pub fn present_plan(cfg: &RunConfig) -> Vec<RunSpec> {
     let mut runs = vec![];
     for &t in &tans(cfg.fidelity) {
         for s in 0..samples(cfg) {
-            runs.push(run(MAIN, t, s, scene(t, POINTS, DELTA, seed(cfg, s))));
+            runs.push(run(PRESENT, t, s, scene(t, POINTS, DELTA, seed(cfg, s))));
         }
     }
     runs
+}
+
+/// The runs of series `prefix` among `runs` (cloned), for a reduction of one series alone.
+pub fn only(runs: &[RunResult], prefix: &str) -> Vec<RunResult> {
+    runs.iter().filter(|r| is(r, prefix)).cloned().collect()
 }
 
 /// Whether a run belongs to the series `prefix` (`rough` matches `rough_t…`, not `rough2_…`).
@@ -452,38 +472,4 @@ pub fn spread_excess(s: &Series, angles: &[f64]) -> Option<f64> {
 /// "change" of exactly 0 with no error).
 pub fn spread_signed(s: &Series, angles: &[f64]) -> Option<f64> {
     spread_excess(s, angles).map(|v| v.signum() * v.abs().sqrt())
-}
-
-/// The runs of the literal series ([`LITERAL`]) and the others, apart: a figure computes its
-/// present-reading values from the others exactly as before the literal series was added.
-pub fn split_literal(runs: &[RunResult]) -> (Vec<RunResult>, Vec<RunResult>) {
-    runs.iter().cloned().partition(|r| is(r, LITERAL))
-}
-
-/// The literal series' quantities as values `<quantity>_lit` of `out`, with a note; its β or e
-/// series (`obs`) joins the figure's series as `name`. Nothing when the series has no run
-/// (quick fidelity).
-pub fn literal_values(out: &mut crate::harness::Outcome, lit: &[RunResult], obs: &str, name: &str) {
-    if lit.is_empty() {
-        return;
-    }
-    let q = quantities(lit, LITERAL);
-    let f = |v: Option<f64>| v.map_or("−".into(), |v| format!("{v:.3}"));
-    for key in ["e_plateau", "beta0_plateau", "beta0_fit", "mu0_slope"] {
-        if let Some(v) = q.get(key) {
-            out.values.insert(format!("{key}_lit"), v);
-        }
-    }
-    let failed = lit.iter().filter(|r| r.result.is_err()).count();
-    out.notes.push(format!(
-        "Literal reading (`SurfaceReading::literal_ch4`, {} impacts, {failed} failed; its se are in `sens_ch4`, whose \
-         `lit` cell shares these runs): e_plateau {}, beta0_plateau {}, beta0_fit {}{}, mu0_slope {}.",
-        lit.len(),
-        f(q.e_plateau),
-        f(q.beta0_plateau),
-        f(q.beta0_fit),
-        q.fit_error.as_ref().map_or(String::new(), |e| format!(" (Walton's fit failed: {e})")),
-        f(q.mu0_slope),
-    ));
-    out.series.push(series(lit, LITERAL, obs, name, if obs == "e" { "e" } else { "β" }));
 }

@@ -5,7 +5,9 @@
 //! in which the soft wall's 0.1 c impacts blow up, and the stiff reading, which scales every spring
 //! constant so that the lattice's E is the dissertation's 9.54·10³ m c²/R² ([`STIFF_FACTOR`]) and
 //! uses [`FoldRule::Facing`] for the folded soft wall (REPORT.md, `random_lattice_ka_units` and
-//! `eq1_15_folded_surface`). Figs 5.2, 5.4 and 5.7 are reduced from the stiff reading's sweep.
+//! `eq1_15_folded_surface`). Figs 5.2, 5.4, 5.5 and 5.7 are reduced from the stiff reading's
+//! sweeps: since 2026-12-22 their entries judge the literal surface reading's ([`literal_plan`],
+//! "Readings of the text" below), and the present surfaces' sweeps are the variant `present`.
 //!
 //! Samples differ by seed (lattices and roughness): sample k of base seed s has seed s·1000 + k.
 //! Labels name the job exactly (`stiff_p6_s0`), so the cases of pool `ch5` share their runs.
@@ -169,63 +171,55 @@ pub fn run_in_read(
 /// cells, whose runs they share).
 pub const LITERAL: &str = "lit";
 
-/// The literal reading's sweep (`presets::SurfaceReading::literal_ch5`, "Readings of the text"
-/// above) on wall `(name, k_a^(w)/k_a^(d))`, label prefix `lit_<name>`: [`FULL_PSI1`] × 100
-/// samples at full fidelity, a variant beside the present reading's sweep; nothing at quick.
-pub fn literal_plan(cfg: &RunConfig, wall: (&str, f64)) -> Vec<RunSpec> {
-    if cfg.fidelity == Fidelity::Quick {
-        return vec![];
-    }
+/// Label prefix of the soft-wall sweep the entries of Figs 5.2, 5.4 and 5.7 judge: the literal
+/// reading's (since 2026-12-22; "Readings of the text" above).
+pub const MAIN_SOFT: &str = "lit_soft";
+
+/// Name of the present reading's variant (`SurfaceReading::PRESENT` in the stiff reading, the
+/// sweep [`STIFF`]): its values are `<value>_present`.
+pub const PRESENT_NAME: &str = "present";
+
+/// One impact of the literal reading (`presets::SurfaceReading::literal_ch5`) on wall
+/// `(name, k_a^(w)/k_a^(d))` at Ψ₁ = `psi1`, label `lit_<name>_p<Ψ₁>_s<sample>`.
+pub fn literal_run(cfg: &RunConfig, wall: (&str, f64), psi1: f64, sample: u64) -> RunSpec {
     let reading = presets::SurfaceReading::literal_ch5();
     let prefix = format!("{LITERAL}_{}", wall.0);
-    let n = super::samples(cfg, 3, 100);
-    FULL_PSI1
-        .iter()
-        .flat_map(|&p| (0..n).map(move |k| (p, k)))
-        .map(|(p, k)| run_in_read(Reading::Stiff, &prefix, (wall.1, p, SPEED), POINTS, k, cfg, Some(&reading)))
-        .collect()
+    run_in_read(Reading::Stiff, &prefix, (wall.1, psi1, SPEED), POINTS, sample, cfg, Some(&reading))
 }
 
-/// The literal sweep's e against Ψ₁ as the series `e literal` of `out`, with its peak as the
-/// values `e_max_lit` and `psi1_peak_lit` and a note; nothing when it has no run (quick).
-pub fn literal_values(out: &mut crate::harness::Outcome, runs: &[RunResult], wall: &str) {
-    let prefix = format!("{LITERAL}_{wall}");
-    let s = series(runs, &prefix, "e", "e literal");
-    if s.points.is_empty() {
-        return;
-    }
-    let (ok, failed, ..) = tally(runs, &prefix);
-    if let Some((x, e)) = peak(&s) {
-        out.values.insert("e_max_lit".into(), e);
-        out.values.insert("psi1_peak_lit".into(), x);
-        out.notes.push(format!(
-            "Literal reading (`SurfaceReading::literal_ch5`, {ok} impacts completed, {failed} failed; the entries judge \
-             the present reading's sweep): largest mean e {e:.3} at Ψ₁ = {x}; mean e per Ψ₁: {}.",
-            s.points.iter().map(|p| format!("{}: {:.3}", p.x, p.mean)).collect::<Vec<_>>().join(", ")
-        ));
-    }
-    out.series.push(s);
-}
-
-/// Ψ₁ of the quick stiff-reading sweep: enough angles for every reduction of Figs 5.2, 5.4
-/// and 5.7 ([`MIN_ANGLES`], and the 4 parameters' worth of Eq. 5.10's fit): both ends of Fig.
-/// 5.2's rise (full fidelity, 100 lattices: mean e = 0.654 ± 0.004 at 0.5, 0.913 ± 0.011 at 4.5),
-/// the μ plateau's start (2) and the largest angle of the full sweep (10).
-pub const QUICK_PSI1: [f64; 4] = [0.5, 2.0, 4.5, 10.0];
-
-/// Label prefix of the stiff-reading soft-wall sweep of Figs 5.2, 5.4 and 5.7.
-pub const STIFF: &str = "stiff";
-
-/// The soft-wall sweep of Figs 5.2, 5.4 and 5.7 (pool `ch5`) in the stiff reading, |v(0)| = 0.1 c:
-/// quick [`QUICK_PSI1`] × 3 lattices (the fewest from which a bootstrap se means something),
-/// full [`FULL_PSI1`] × 100 (the dissertation's count).
-pub fn stiff_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+/// The literal reading's sweep on wall `(name, k_a^(w)/k_a^(d))`: quick [`QUICK_PSI1`] × 3
+/// samples, full [`FULL_PSI1`] × 100 (the dissertation's count).
+pub fn literal_plan(cfg: &RunConfig, wall: (&str, f64)) -> Vec<RunSpec> {
     let psi: &[f64] = match cfg.fidelity {
         Fidelity::Quick => &QUICK_PSI1,
         Fidelity::Full => &FULL_PSI1,
     };
     let n = super::samples(cfg, 3, 100);
-    psi.iter()
+    psi.iter().flat_map(|&p| (0..n).map(move |k| literal_run(cfg, wall, p, k))).collect()
+}
+
+/// Ψ₁ of the quick soft-wall sweep: enough angles for every reduction of Figs 5.2, 5.4
+/// and 5.7 ([`MIN_ANGLES`], and the 4 parameters' worth of Eq. 5.10's fit): both ends of Fig.
+/// 5.2's rise `e_rise` (full fidelity, 100 samples: mean e = 0.631 and 0.798 at 0.5 and 4.5 in
+/// the literal reading, 0.654 and 0.913 in the present one), the present reading's μ plateau
+/// start (2) and the largest angle of the full sweep (10).
+pub const QUICK_PSI1: [f64; 4] = [0.5, 2.0, 4.5, 10.0];
+
+/// Label prefix of the present reading's soft-wall sweep (stiff reading), the variant `present` of
+/// Figs 5.2, 5.4 and 5.7.
+pub const STIFF: &str = "stiff";
+
+/// The present reading's soft-wall sweep (pool `ch5`) in the stiff reading, |v(0)| = 0.1 c, the
+/// variant `present` of Figs 5.2, 5.4 and 5.7 and the baseline of fig5_02's Ch. 5.4 variants:
+/// full fidelity only, [`FULL_PSI1`] × 100 (nothing at quick: the quick tier runs the judged
+/// literal sweep, [`literal_plan`]).
+pub fn stiff_plan(cfg: &RunConfig) -> Vec<RunSpec> {
+    if cfg.fidelity == Fidelity::Quick {
+        return vec![];
+    }
+    let n = super::samples(cfg, 3, 100);
+    FULL_PSI1
+        .iter()
         .flat_map(|&p| (0..n).map(move |k| (p, k)))
         .map(|(p, k)| run_in(Reading::Stiff, STIFF, (SOFT, p, SPEED), POINTS, k, cfg))
         .collect()
@@ -308,9 +302,9 @@ pub struct Sweep {
 /// Reduces the runs with `prefix`; `Err` (the reason, for `pending`) when too few runs
 /// succeeded.
 pub fn sweep(runs: &[RunResult], prefix: &str) -> Result<Sweep, String> {
-    let e = series(runs, prefix, "e", &format!("e {prefix}"));
-    let mu = series(runs, prefix, "mu", &format!("mu {prefix}"));
-    let t_contact = series(runs, prefix, "t_contact", &format!("t_contact {prefix}"));
+    let e = series(runs, prefix, "e", "e");
+    let mu = series(runs, prefix, "mu", "mu");
+    let t_contact = series(runs, prefix, "t_contact", "t_contact");
     let angles: Vec<(f64, f64, f64)> = e
         .points
         .iter()

@@ -26,6 +26,27 @@ pub fn samples(cfg: &RunConfig, quick: usize, full: usize) -> u64 {
     }
 }
 
+/// Merges the outcome `variant` of a named variant (a reading kept beside the one the entries
+/// judge) into `out`: its values, fits, pending quantities and discrete flags as
+/// `<key>_<name>`, its series and curves with ` (<name>)` appended to their names, its notes
+/// prefixed with the variant's name. Its plot and bars are dropped.
+pub fn merge_variant(out: &mut crate::harness::Outcome, variant: crate::harness::Outcome, name: &str) {
+    let key = |k: &str| format!("{k}_{name}");
+    out.values.extend(variant.values.into_iter().map(|(k, v)| (key(&k), v)));
+    out.fits.extend(variant.fits.into_iter().map(|(k, v)| (key(&k), v)));
+    out.pending.extend(variant.pending.into_iter().map(|(k, v)| (key(&k), v)));
+    out.discrete.extend(variant.discrete.iter().map(|k| key(k)));
+    out.series.extend(variant.series.into_iter().map(|mut s| {
+        s.name = format!("{} ({name})", s.name);
+        s
+    }));
+    out.curves.extend(variant.curves.into_iter().map(|mut c| {
+        c.name = format!("{} ({name})", c.name);
+        c
+    }));
+    out.notes.extend(variant.notes.into_iter().map(|n| format!("Variant `{name}`: {n}")));
+}
+
 /// Poisson's ratio of our random lattice, measured by `fig4_03` at full fidelity (10 bands of
 /// 348 points: ν = 0.253 ± 0.009). The Ch. 4–6 cases evaluate their theories with it beside the
 /// dissertation's ν = 0.075; the test below holds it to fig4_03's committed result.

@@ -63,7 +63,13 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   F ≳ 20 (at F = 24.3 the full sweep's mean e rises to 0.975 at Ψ₁ = 10 without exceeding 1, \
                   while single impacts reach 1.41; fig5_02). The Ch. 4 cases keep the bond-length reading; Figs 5.2, 5.4, 5.5 and 5.7 run in the stiff \
                   reading (F = 9.54·10³/392, `shared::ch5::Reading::Stiff`, at Δt = 10⁻³ R/c on the soft wall, \
-                  economy `ch5_stiff_step`, and 10⁻³/√F on the hard wall), and fig5_02 keeps a bond-length probe that tests the failure.",
+                  economy `ch5_stiff_step`, and 10⁻³/√F on the hard wall), and fig5_02 keeps a bond-length probe that tests the failure. \
+                  Once the surfaces follow the text (sens_ch4, the literal reading, 32 paired samples), the one units \
+                  choice left open, the wall's stiffness in the disk's bond length (the wall's sound speed ≈ 7× the \
+                  disk's) or in its own (E_w/E_d ≈ 2; factor D), moves e by +0.069 ± 0.013, beta0_plateau by −0.14 ± 0.06 and μ0 by −0.005 ± 0.003 (2⁴ main effects): it \
+                  matters for e, not for β or μ, and together with the chain-topped wall (cell fAD) it brings e to \
+                  0.830, inside the text's band. The Ch. 4 figures, on the literal reading since 2026-12-22, keep the \
+                  disk's bond length for both bodies (the reading the words support, shared/ch4.rs item 7).",
         affects: &["fig4_03", "fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {
@@ -155,9 +161,10 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   disk's bond length for both bodies, as now; (8) along the spring's normal everywhere (ends = normal); \
                   (9) both `beta0` (Walton fit) and `beta0_plateau` (mean over cot γ ≥ 2.5), and μ0 from the slope on \
                   0 ≤ cot γ ≤ 2. Ch. 5 reads (4) as uniform by area (\"with the same density\") and (6) as everything \
-                  redrawn (\"100 samples in random numbers\"). Every run so far uses SurfaceReading::PRESENT (populated \
-                  wall chain, ring and sliver filter, redrawn draws, uniform sampling, all redrawn, central force at \
-                  the ends). Measured by the case sens_ch4 (`restitution run sens_ch4 --full`: 2⁴ factorial of the \
+                  redrawn (\"100 samples in random numbers\"). Since 2026-12-22 the entries of Figs 4.5–4.7 and 5.2–5.7 \
+                  judge the literal reading; every earlier run used SurfaceReading::PRESENT (populated wall chain, ring \
+                  and sliver filter, redrawn draws, uniform sampling, all redrawn, central force at the ends), kept as \
+                  each figure's variant `present` (values <name>_present). Measured by the case sens_ch4 (`restitution run sens_ch4 --full`: 2⁴ factorial of the \
                   chain wall with vertex ends A, ring + sliver filter B, redrawn roughness C, the wall in its own \
                   bond length D, plus choices 1, 4, 6, 8 alone and the present reading; 32 paired samples × 8 angles, \
                   5 fixed lattices; se from the bootstrap over samples): the literal reading gives e = 0.702 ± 0.017, \
@@ -184,8 +191,13 @@ pub const SIMULATOR: &[Discrepancy] = &[
                   mean e is 0.91 ± 0.08 (soft) and 0.99 ± 0.08 (hard), both inconclusive against e > 1; the chain wall \
                   with vertex ends (A) carries e > 1 on the hard wall (main effect on e_max +0.90, on the mean e at \
                   Ψ₁ ≥ 4.5 +0.44) and moves the soft wall's by +0.06. At the dissertation's 100 samples × 12 Ψ₁ the \
-                  literal soft-wall sweep (fig5_02's e_max_lit, 1200 impacts, none failed) rises monotonically from \
-                  0.62 (Ψ₁ = 0.25) to 0.915 (Ψ₁ = 10): no peak and no e > 1.",
+                  literal soft-wall sweep (fig5_02, 1200 impacts, none failed) rises monotonically from 0.62 (Ψ₁ = \
+                  0.25) to 0.915 ± 0.026 (Ψ₁ = 10), no peak and no e > 1, with μ falling from 0.064 to 0.013 \
+                  (fig5_04); the literal hard-wall sweep (fig5_05, 1200 impacts, none failed) stays almost constant, \
+                  0.89 … 0.971 ± 0.020, never reaching 1 (μ ≈ 0.01). The literal wall is the convex hull's top, a few \
+                  long facets on which the rough disk barely grips: in Ch. 4 its β stays near −1 (fig4_06: β0 fit \
+                  −0.74 ± 0.23, beta0_plateau −0.86 ± 0.15, μ0 0.004) and e does not fall at grazing incidence \
+                  (fig4_05: 0.68–0.72 at every angle).",
         affects: &["fig4_05", "fig4_06", "fig4_07", "fig5_02", "fig5_04", "fig5_05", "fig5_07"],
     },
     Discrepancy {
