@@ -42,6 +42,45 @@ fn whole<T: std::str::FromStr>(s: &str) -> Result<T, String> {
 }
 
 #[derive(Subcommand)]
+enum CacheAction {
+    /// Fold `<id>/<fidelity>/s<seed>/<label>.json` run files into `<id>/<fidelity>.jsonl`,
+    /// record for record (nothing is rerun), and remove the files folded in.
+    Migrate {
+        /// Result cache directory.
+        #[arg(long, default_value = "results")]
+        cache: PathBuf,
+    },
+    /// Rewrite every store file canonically: one line per run (the last valid one), sorted.
+    /// Run it when no other `restitution` process writes to the cache.
+    Compact {
+        /// Result cache directory.
+        #[arg(long, default_value = "results")]
+        cache: PathBuf,
+    },
+    /// Fold the store files of shard directories (`run --shard I/N --cache DIR`) into the
+    /// store: new runs are added; a run held under the same key must be identical (wall-clock
+    /// fields excepted) or the merge stops naming it. Merging twice changes nothing.
+    Merge {
+        /// Shard cache directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// The store to merge into.
+        #[arg(long, default_value = "results")]
+        into: PathBuf,
+    },
+    /// Drop every stored run that no case plans at its default configuration (both
+    /// fidelities, seed 1) under an accepted simulator hash, then compact.
+    Gc {
+        /// Result cache directory.
+        #[arg(long, default_value = "results")]
+        cache: PathBuf,
+        /// Count what would go; change nothing.
+        #[arg(long)]
+        dry_run: bool,
+    },
+}
+
+#[derive(Subcommand)]
 enum Command {
     /// List the reproductions: id, title, status of the last run.
     List {
@@ -127,6 +166,28 @@ enum Command {
         #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
         threads: Option<usize>,
     },
+    /// The run store (`results/<id>/<fidelity>.jsonl`): migrate the earlier one-file-per-run
+    /// layout, compact the files, or drop the runs no case plans.
+    Cache {
+        #[command(subcommand)]
+        action: CacheAction,
+    },
+    /// The expected CPU time of each of N shards of the cases' runs and the makespan, from the
+    /// run times the store records (`harness::shard`), and the predicted wall time of the whole
+    /// on 2, 16, 32 and 64 cores (one run per core at a time).
+    Plan {
+        /// Case ids, or `all` (the default).
+        #[arg(default_value = "all")]
+        ids: Vec<String>,
+        #[command(flatten)]
+        fidelity: FidelityArgs,
+        /// Shards, 1 to 100000.
+        #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = whole::<usize>)]
+        shards: usize,
+        /// Result cache directory (the recorded run times).
+        #[arg(long, default_value = "results")]
+        cache: PathBuf,
+    },
     /// Benchmark the hot loop on one core.
     Bench {
         /// Steps per timed repeat, 1 to 10⁷.
@@ -192,6 +253,15 @@ struct RunArgs {
     /// fails beyond its case's bound (without it a verdict is a result, exit 0).
     #[arg(long)]
     check: bool,
+    /// Compute only shard I of N of the cases' runs (`harness::shard`: dealt longest first by
+    /// the costs the store at `--costs` records), store them under `--cache`, and reduce
+    /// nothing; exit 0 when they complete, whatever their verdicts. Fold the shards together
+    /// with `restitution cache merge`.
+    #[arg(long, value_parser = |s: &str| s.parse::<harness::shard::ShardId>())]
+    shard: Option<harness::shard::ShardId>,
+    /// With `--shard`: the store whose recorded run times deal the runs (default: `--cache`).
+    #[arg(long)]
+    costs: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -653,6 +723,15 @@ fn dispatch(cmd: Command) -> Res<()> {
             let cache = if a.no_cache { Cache::none() } else { Cache::at(&a.cache) };
             // Temporaries of a killed earlier run are removed before this one writes.
             cache.sweep_temporaries();
+            if let Some(shard) = a.shard {
+                if a.no_cache {
+                    return Err(
+                        ParamError::new("--shard", "needs a cache to store its runs in (drop --no-cache)").into()
+                    );
+                }
+                let costs = Cache::read_only(a.costs.clone().unwrap_or_else(|| a.cache.clone()));
+                return run_shard(&cases, &cfg, &cache, &costs, shard, a.threads);
+            }
             let results = run_cases(&cases, &cfg, &cache, a.threads)?;
             let mut failures = Vec::new();
             let mut json = Vec::new();
@@ -710,8 +789,31 @@ fn dispatch(cmd: Command) -> Res<()> {
             };
             let (quick_plans, full_plans) = (plans_at(&quick), plans_at(&full));
             let mut results = Vec::new();
+            // Cases executed at full fidelity before (a stored full `case.json`) whose full runs are
+            // no longer all in the store (a missing, stale or damaged run): reported at quick
+            // fidelity, and said so on stderr and in the exit status.
+            let mut dropped: Vec<String> = Vec::new();
             for (i, case) in cases.iter().enumerate() {
                 let use_full = cfg.fidelity == Fidelity::Quick && harness::fully_cached(case.0, &full_plans[i], &cache);
+                let was_full = || cache.load_case(case.0.id(), Fidelity::Full).is_some();
+                if cfg.fidelity == Fidelity::Quick && !use_full && was_full() {
+                    let fp = &full_plans[i];
+                    let missing = cache.missing(&harness::run_namespace(case.0), &fp.cfg, &fp.specs);
+                    if !missing.is_empty() {
+                        let why = format!(
+                            "{}: reported at quick fidelity, not full: {} of its {} full-fidelity runs are not in the \
+                             store or not valid (first: `{}`; see the warnings above); `restitution run {} --full` \
+                             computes them",
+                            case.0.id(),
+                            missing.len(),
+                            fp.specs.len(),
+                            missing[0],
+                            case.0.id()
+                        );
+                        let _ = writeln!(std::io::stderr(), "warning: {why}");
+                        dropped.push(why);
+                    }
+                }
                 let plan = if use_full || cfg.fidelity == Fidelity::Full { &full_plans[i] } else { &quick_plans[i] };
                 results.extend(run_plans(std::slice::from_ref(case), std::slice::from_ref(plan), &cache, threads)?);
                 if use_full {
@@ -756,6 +858,14 @@ fn dispatch(cmd: Command) -> Res<()> {
             let command = format!("restitution report --{}", cfg.fidelity);
             let written = report::write(&out, &cases, &results, &cfg, &command, &budget)?;
             emit(&format!("wrote {} and {} figure(s)\n", out.display(), written))?;
+            if !dropped.is_empty() {
+                return Err(format!(
+                    "{} case(s) dropped from full to quick fidelity:\n  {}",
+                    dropped.len(),
+                    dropped.join("\n  ")
+                )
+                .into());
+            }
         }
         Command::Scene { file, json, impactor } => {
             // The output path is checked before the run, so a bad one costs nothing.
@@ -904,6 +1014,40 @@ fn dispatch(cmd: Command) -> Res<()> {
                 return Err(format!("{bad} rerun(s) differ from the cache").into());
             }
         }
+        Command::Cache { action } => cache_command(action)?,
+        Command::Plan { ids, fidelity, shards, cache } => {
+            if !(1..=100_000).contains(&shards) {
+                return Err(ParamError::new("--shards", format!("must be 1 to 100000, got {shards}")).into());
+            }
+            let cases = resolve(&ids)?;
+            let cfg = RunConfig::new(fidelity.get());
+            let costs = Cache::read_only(&cache);
+            let list: Vec<&dyn Reproduction> = cases.iter().map(|(c, _)| *c).collect();
+            let work = harness::shard::work(&list, &cfg, &costs);
+            let measured = work.iter().filter(|w| w.measured).count();
+            let total: f64 = work.iter().map(|w| w.cost_s).sum();
+            let mut o = String::new();
+            line!(
+                o,
+                "{} runs at {} fidelity, {measured} with a recorded run time; {total:.0} s of CPU in all (one thread each)",
+                work.len(),
+                cfg.fidelity
+            );
+            let p = harness::shard::partition(&work, shards);
+            let loads = harness::shard::loads(&work, &p);
+            line!(o, "{:>6} {:>7} {:>12}", "shard", "runs", "CPU s");
+            for (k, (ix, l)) in p.iter().zip(&loads).enumerate() {
+                line!(o, "{:>6} {:>7} {:>12.0}", k + 1, ix.len(), l);
+            }
+            line!(o, "makespan (the longest shard): {:.0} s", loads.iter().cloned().fold(0.0, f64::max));
+            line!(o, "predicted wall time, one run per core at a time (a prediction from recorded run times, not a measurement):");
+            for cores in [2usize, 16, 32, 64] {
+                let l = harness::shard::loads(&work, &harness::shard::partition(&work, cores));
+                let m = l.iter().cloned().fold(0.0, f64::max);
+                line!(o, "  {cores:>3} cores: {:>8.0} s ({:.1} min)", m, m / 60.0);
+            }
+            emit(&o)?;
+        }
         Command::Bench { steps, repeats, json } => {
             if !(1..=MAX_BENCH.0).contains(&steps) {
                 return Err(ParamError::new("--steps", format!("must be 1 to {}, got {steps}", MAX_BENCH.0)).into());
@@ -946,5 +1090,144 @@ fn dispatch(cmd: Command) -> Res<()> {
             emit(&o)?;
         }
     }
+    Ok(())
+}
+
+/// `restitution cache …` (`harness::store`).
+fn cache_command(action: CacheAction) -> Res<()> {
+    use restitution::harness::store;
+    match action {
+        CacheAction::Migrate { cache } => {
+            let m = store::migrate_legacy(&cache)?;
+            let mut o = String::new();
+            line!(o, "folded {} run file(s) into {} store file(s) under {}", m.runs, m.files, cache.display());
+            for (p, why) in &m.unreadable {
+                line!(o, "left in place, unreadable: {}: {why}", p.display());
+            }
+            emit(&o)?;
+            if !m.unreadable.is_empty() {
+                return Err(format!("{} run file(s) could not be read", m.unreadable.len()).into());
+            }
+        }
+        CacheAction::Merge { dirs, into } => {
+            for d in &dirs {
+                if !d.is_dir() {
+                    return Err(ParamError::new("DIRS", format!("{} is not a directory", d.display())).into());
+                }
+            }
+            let m = harness::shard::merge(&dirs, &into)?;
+            emit(&format!(
+                "merged {} shard director(ies) into {}: {} run(s) added, {} already held and identical, {} store file(s) written\n",
+                dirs.len(),
+                into.display(),
+                m.added,
+                m.identical,
+                m.files
+            ))?;
+        }
+        CacheAction::Compact { cache } => {
+            let mut o = String::new();
+            for p in store::files(&cache) {
+                let (kept, _, damaged) = store::compact(&p, |_| true)?;
+                line!(o, "{}: {kept} run(s), {damaged} damaged line(s) dropped", p.display());
+            }
+            emit(&o)?;
+        }
+        CacheAction::Gc { cache, dry_run } => {
+            // What every case plans, by store file: (seed, label) -> the accepted keys.
+            type Wanted = std::collections::HashMap<(u64, String), Vec<String>>;
+            let mut wanted: std::collections::HashMap<PathBuf, Wanted> = Default::default();
+            let hashes: Vec<&str> = std::iter::once(harness::SIM_HASH)
+                .chain(harness::EQUIVALENT_SIM_HASHES.iter().map(|(h, _)| *h))
+                .collect();
+            for case in reproductions::all() {
+                let ns = harness::run_namespace(case);
+                for f in [Fidelity::Quick, Fidelity::Full] {
+                    let cfg = RunConfig::new(f);
+                    let file = cache.join(&ns).join(store::file_name(f));
+                    let w = wanted.entry(file).or_default();
+                    for spec in case.runs(&cfg) {
+                        let keys = hashes.iter().map(|h| Cache::key_with(h, &ns, &cfg, &spec));
+                        w.entry((cfg.seed, spec.label.clone())).or_default().extend(keys);
+                    }
+                }
+            }
+            let mut o = String::new();
+            let mut total = 0;
+            for p in store::files(&cache) {
+                let w = wanted.get(&p);
+                let keep = |r: &harness::RunRecord| {
+                    w.and_then(|w| w.get(&(r.seed, r.label.clone()))).is_some_and(|keys| keys.contains(&r.key))
+                };
+                let (kept, dropped) = if dry_run {
+                    let loaded = store::parse(&std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))?);
+                    let kept = loaded.runs.values().filter(|r| keep(r)).count();
+                    (kept, loaded.runs.len() - kept)
+                } else {
+                    let (k, d, _) = store::compact(&p, keep)?;
+                    (k, d)
+                };
+                if dropped > 0 {
+                    line!(
+                        o,
+                        "{}: {dropped} run(s) no case plans{}, {kept} kept",
+                        p.display(),
+                        if dry_run { " (dry run)" } else { " dropped" }
+                    );
+                }
+                total += dropped;
+            }
+            line!(o, "{total} run(s) {}", if dry_run { "would be dropped" } else { "dropped" });
+            emit(&o)?;
+        }
+    }
+    Ok(())
+}
+
+/// `restitution run … --shard I/N`: computes the runs of shard I (`harness::shard`) that the
+/// cache does not hold, stores them, and prints what was done; no reduction.
+fn run_shard(
+    cases: &[(&'static dyn Reproduction, ReferenceData)],
+    cfg: &RunConfig,
+    cache: &Cache,
+    costs: &Cache,
+    shard: harness::shard::ShardId,
+    threads: Option<usize>,
+) -> Res<()> {
+    let list: Vec<&dyn Reproduction> = cases.iter().map(|(c, _)| *c).collect();
+    let work = harness::shard::work(&list, cfg, costs);
+    let parts = harness::shard::partition(&work, shard.count);
+    let mine = &parts[shard.index - 1];
+    let expected: f64 = mine.iter().map(|&i| work[i].cost_s).sum();
+    let todo: Vec<&harness::shard::Work> =
+        mine.iter().map(|&i| &work[i]).filter(|w| cache.lookup(&w.ns, cfg, &w.spec).is_none()).collect();
+    let bar = ProgressBar::new(todo.len() as u64).with_style(
+        ProgressStyle::with_template("{prefix} [{elapsed_precise}] {bar:30} {pos}/{len} runs  {msg}")
+            .expect("valid template"),
+    );
+    bar.set_prefix(format!("shard {}/{}", shard.index, shard.count));
+    let start = Instant::now();
+    let failed = pool(threads)?.install(|| {
+        todo.par_iter()
+            .map(|w| {
+                let r = cache.run(&w.ns, cfg, w.spec.clone());
+                bar.set_message(w.spec.label.clone());
+                bar.inc(1);
+                usize::from(r.result.is_err())
+            })
+            .sum::<usize>()
+    });
+    bar.finish_and_clear();
+    emit(&format!(
+        "shard {}/{}: {} of {} runs ({expected:.0} s of CPU expected); {} computed ({failed} ended in an error, \
+         stored as such), {} already stored; {:.1} s elapsed\n",
+        shard.index,
+        shard.count,
+        mine.len(),
+        work.len(),
+        todo.len(),
+        mine.len() - todo.len(),
+        start.elapsed().as_secs_f64()
+    ))?;
     Ok(())
 }

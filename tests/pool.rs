@@ -88,7 +88,7 @@ fn two_cases_of_one_pool_compute_each_run_once_and_store_it_under_the_pool() {
     assert_eq!(a.cached_runs, 0, "the first case computes");
     assert_eq!(b.cached_runs, 2, "the second is handed the first one's runs");
     assert_eq!(a.outcome.values, b.outcome.values);
-    assert!(dir.join("pool/pool_test/quick/s1/v0.1.json").is_file(), "stored under the pool");
+    assert!(dir.join("pool/pool_test/quick.jsonl").is_file(), "stored under the pool");
     assert!(!dir.join("fig9_01").exists(), "not under the case id");
     // A fresh process (no memo) finds them on disk: simulate with a cache at the same root
     // read through the non-shared path.
@@ -104,5 +104,49 @@ fn two_cases_of_one_pool_compute_each_run_once_and_store_it_under_the_pool() {
     assert_eq!((full[0].missing, full[0].seconds), (2, 0.0), "nothing cached at full: {full:?}");
     assert!(same_at_both_fidelities(&Pooled("fig9_01"), 1), "its runs ignore the fidelity");
     assert!(!same_at_both_fidelities(&ByFidelity, 1), "its full tier has one run more");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_edited_stored_run_is_detected_and_computed_again() {
+    use restitution::harness::store;
+    let dir = std::env::temp_dir().join(format!("restitution-edit-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let cache = Cache::at(&dir);
+    let cfg = RunConfig::new(Fidelity::Quick);
+    // Not pooled: the runs go to `<id>/quick.jsonl` and are looked up from the store.
+    struct Own;
+    impl Reproduction for Own {
+        fn id(&self) -> &'static str {
+            "fig9_05"
+        }
+        fn title(&self) -> &'static str {
+            "edit test"
+        }
+        fn claim(&self) -> &'static str {
+            "an edited line is not used"
+        }
+        fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
+            Pooled("fig9_05").runs(cfg)
+        }
+        fn reduce(&self, cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
+            Pooled("fig9_05").reduce(cfg, runs)
+        }
+    }
+    let first = execute(&Own, &reference("fig9_05"), &cfg, &cache, &|_| {}).unwrap();
+    assert_eq!(first.cached_runs, 0);
+    let path = dir.join("fig9_05/quick.jsonl");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let e = first.outcome.values["v0.1"];
+    let edited = text.replace(&format!("\"e\":{e}"), "\"e\":99.0");
+    assert_ne!(edited, text, "the value is in the line");
+    std::fs::write(&path, &edited).unwrap();
+    store::StoreFile::at(&path).reload();
+    let second = execute(&Own, &reference("fig9_05"), &cfg, &cache, &|_| {}).unwrap();
+    assert_eq!(second.cached_runs, 1, "the edited run is computed again, the other is taken");
+    assert_eq!(second.outcome.values["v0.1"], e, "and its value is the computed one, not the edit");
+    let loaded = store::parse(&std::fs::read(&path).unwrap());
+    assert_eq!(loaded.damaged.len(), 1, "the edited line is still there, flagged, until compaction");
+    assert!(loaded.damaged[0].2.contains("checksum"), "{:?}", loaded.damaged);
     let _ = std::fs::remove_dir_all(&dir);
 }

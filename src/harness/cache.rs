@@ -1,19 +1,21 @@
-//! The result cache: one JSON file per run, so an interrupted sweep resumes from the runs
+//! The result cache: every run's result is kept, so an interrupted sweep resumes from the runs
 //! already done, and `restitution report` reruns only what changed.
 //!
 //! Layout (under the cache root, `results/` by default; committed, because it holds the
 //! runs behind the committed REPORT.md):
 //!
 //! ```text
-//! results/<id>/<fidelity>/s<seed>/<label>.json   one run: key, coords, observables or error, wall_s
+//! results/<id>/<fidelity>.jsonl                  the runs, one checksummed line each (`store`)
 //! results/<id>/<fidelity>/case.json              the last execution of the case (verdicts, fits, series)
 //! ```
 //!
-//! A run file is used only if its `key` matches: FNV-1a 64 of the simulator hash
-//! ([`super::SIM_HASH`], everything under `src/` that can change a run: see `build.rs`), the case id, the
-//! fidelity, the base seed and the run's job as JSON (scene, integrator, Δt, sizes, speeds).
-//! A stale file is overwritten. Every write goes to a temporary file in the same directory
-//! and is renamed into place, so an interrupted write leaves no half-written file.
+//! `<id>` is the case id, or `pool/<name>` for the runs a pool of cases shares. A stored run is
+//! used only if its `key` matches: FNV-1a 64 of the simulator hash ([`super::SIM_HASH`],
+//! everything under `src/` that can change a run: see `build.rs`), the case id, the fidelity, the
+//! base seed and the run's job as JSON (scene, integrator, Δt, sizes, speeds). A stale or damaged
+//! run is computed again and its new line appended (`store`, module docs). `case.json` is
+//! written through a temporary file and a rename, so an interrupted write leaves no half-written
+//! file, and is left untouched when nothing but its wall-clock fields would change.
 
 use super::{Arrays, CaseResult, Fidelity, HarnessError, Observables, RunConfig, RunResult, RunSpec};
 use serde::{Deserialize, Serialize};
@@ -23,7 +25,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
-/// What one run file holds.
+/// What the store keeps of one run (a line of `results/<id>/<fidelity>.jsonl`, `store`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunRecord {
@@ -73,11 +75,6 @@ pub fn fnv_hex(parts: &[&[u8]]) -> String {
         }
     }
     format!("{h:016x}")
-}
-
-/// File-name-safe form of a label.
-fn safe(label: &str) -> String {
-    label.chars().map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect()
 }
 
 /// Writes `text` to `path` atomically (temporary file beside it, then rename), creating
@@ -189,21 +186,18 @@ impl Cache {
         fnv_hex(&[sim_hash.as_bytes(), id.as_bytes(), cfg.fidelity.name().as_bytes(), seed.as_bytes(), job.as_bytes()])
     }
 
-    fn run_path(&self, id: &str, cfg: &RunConfig, label: &str) -> Option<PathBuf> {
-        self.root.as_ref().map(|r| {
-            r.join(id).join(cfg.fidelity.name()).join(format!("s{}", cfg.seed)).join(format!("{}.json", safe(label)))
-        })
+    /// The store file of namespace `id` at `cfg`'s fidelity (`store::file_name`).
+    fn store(&self, id: &str, cfg: &RunConfig) -> Option<std::sync::Arc<super::store::StoreFile>> {
+        self.root.as_ref().map(|r| super::store::StoreFile::at(&r.join(id).join(super::store::file_name(cfg.fidelity))))
     }
 
     /// The cached record of a run if its key matches under [`super::SIM_HASH`] or under one
     /// of the [`super::EQUIVALENT_SIM_HASHES`] (with which it is recorded).
     pub fn lookup(&self, id: &str, cfg: &RunConfig, spec: &RunSpec) -> Option<RunRecord> {
-        let path = self.run_path(id, cfg, &spec.label)?;
-        let text = std::fs::read_to_string(path).ok()?;
-        let rec: RunRecord = serde_json::from_str(&text).ok()?;
+        let rec = self.store(id, cfg)?.get(cfg.seed, &spec.label)?;
         let accepted = std::iter::once(super::SIM_HASH).chain(super::EQUIVALENT_SIM_HASHES.iter().map(|(h, _)| *h));
         let valid = accepted.into_iter().any(|h| h == rec.sim_hash && rec.key == Self::key_with(h, id, cfg, spec));
-        valid.then_some(rec)
+        valid.then(|| (*rec).clone())
     }
 
     /// Returns the run from the cache, or runs it (on the calling thread) and stores it.
@@ -232,7 +226,7 @@ impl Cache {
             Err(e) => (Err(e.to_string()), Arrays::new()),
         };
         let wall_s = start.elapsed().as_secs_f64();
-        if let Some(path) = self.run_path(id, cfg, &spec.label) {
+        if let Some(store) = self.store(id, cfg) {
             let rec = RunRecord {
                 key: Self::key(id, cfg, &spec),
                 sim_hash: super::SIM_HASH.into(),
@@ -246,8 +240,7 @@ impl Cache {
                 arrays: arrays.clone(),
                 wall_s,
             };
-            let text = serde_json::to_string_pretty(&rec).expect("records serialise");
-            if let Err(e) = write_atomic(&path, &text) {
+            if let Err(e) = store.append(rec) {
                 use std::io::Write;
                 let _ = writeln!(std::io::stderr(), "warning: result not cached: {e}");
             }
@@ -288,12 +281,20 @@ impl Cache {
         self.root.as_ref().map(|r| r.join(id).join(fidelity.name()).join("case.json"))
     }
 
-    /// Stores a case's last execution (for `list` and for the report).
+    /// Stores a case's last execution (for `list` and for the report). A stored execution that
+    /// differs from `case` only in its wall-clock field (`elapsed_s`) is left as it is, so a
+    /// rerun from the cache does not change a tracked file.
     pub fn store_case(&self, case: &CaseResult) -> Result<(), HarnessError> {
-        match self.case_path(&case.id, case.fidelity) {
-            Some(p) => write_atomic(&p, &serde_json::to_string_pretty(case).expect("case results serialise")),
-            None => Ok(()),
+        let Some(p) = self.case_path(&case.id, case.fidelity) else { return Ok(()) };
+        let text = serde_json::to_string_pretty(case).expect("case results serialise");
+        // The text without its `"elapsed_s": …` line (the serialiser's own layout on both sides).
+        let masked = |t: &str| -> String {
+            t.lines().filter(|l| !l.trim_start().starts_with("\"elapsed_s\":")).collect::<Vec<_>>().join("\n")
+        };
+        if std::fs::read_to_string(&p).is_ok_and(|old| masked(&old) == masked(&text)) {
+            return Ok(());
         }
+        write_atomic(&p, &text)
     }
 
     /// The last stored execution of a case at a fidelity.
@@ -340,10 +341,5 @@ mod tests {
         assert_eq!(Cache::at(&root).sweep_temporaries(), 1);
         assert!(!dead.exists() && mine.exists() && run.exists());
         let _ = std::fs::remove_dir_all(&root);
-    }
-
-    #[test]
-    fn labels_are_file_names() {
-        assert_eq!(safe("R20 v=0.05/θ1"), "R20_v_0.05__1");
     }
 }

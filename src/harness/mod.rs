@@ -24,7 +24,9 @@ pub mod economy;
 pub mod jobs;
 pub mod predicate;
 pub mod reference;
+pub mod shard;
 pub mod stats;
+pub mod store;
 pub mod verdict;
 pub mod verify;
 
