@@ -254,9 +254,9 @@ struct RunArgs {
     #[arg(long)]
     check: bool,
     /// Compute only shard I of N of the cases' runs (`harness::shard`: dealt longest first by
-    /// the costs the store at `--costs` records), store them under `--cache`, and reduce
-    /// nothing; exit 0 when they complete, whatever their verdicts. Fold the shards together
-    /// with `restitution cache merge`.
+    /// the costs the store at `--costs` records), those neither store holds, store them under
+    /// `--cache`, and reduce nothing; exit 0 when they complete, whatever their verdicts. Fold
+    /// the shards together with `restitution cache merge`.
     #[arg(long, value_parser = |s: &str| s.parse::<harness::shard::ShardId>())]
     shard: Option<harness::shard::ShardId>,
     /// With `--shard`: the store whose recorded run times deal the runs (default: `--cache`).
@@ -836,7 +836,13 @@ fn dispatch(cmd: Command) -> Res<()> {
                 cases.iter().zip(plans).map(|(c, p)| (c.0, p)).collect()
             }
             let full_cached = harness::cached_costs(&with(&cases, &full_plans), &cache);
+            let full_work = harness::shard::work(&with(&cases, &full_plans), &cache);
             let budget = report::Budget {
+                predicted: report::PREDICTED_CORES
+                    .iter()
+                    .map(|&n| (n, harness::shard::makespan(&full_work, n)))
+                    .collect(),
+                predicted_runs: (full_work.iter().filter(|w| w.measured).count(), full_work.len()),
                 quick: harness::cached_costs(&with(&cases, &quick_plans), &cache),
                 full: cases
                     .iter()
@@ -1022,8 +1028,9 @@ fn dispatch(cmd: Command) -> Res<()> {
             let cases = resolve(&ids)?;
             let cfg = RunConfig::new(fidelity.get());
             let costs = Cache::read_only(&cache);
-            let list: Vec<&dyn Reproduction> = cases.iter().map(|(c, _)| *c).collect();
-            let work = harness::shard::work(&list, &cfg, &costs);
+            let plans: Vec<harness::Plan> = cases.par_iter().map(|(c, _)| harness::Plan::of(*c, &cfg)).collect();
+            let list: Vec<(&dyn Reproduction, &harness::Plan)> = cases.iter().map(|(c, _)| *c).zip(&plans).collect();
+            let work = harness::shard::work(&list, &costs);
             let measured = work.iter().filter(|w| w.measured).count();
             let total: f64 = work.iter().map(|w| w.cost_s).sum();
             let mut o = String::new();
@@ -1041,9 +1048,8 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
             line!(o, "makespan (the longest shard): {:.0} s", loads.iter().cloned().fold(0.0, f64::max));
             line!(o, "predicted wall time, one run per core at a time (a prediction from recorded run times, not a measurement):");
-            for cores in [2usize, 16, 32, 64] {
-                let l = harness::shard::loads(&work, &harness::shard::partition(&work, cores));
-                let m = l.iter().cloned().fold(0.0, f64::max);
+            for cores in report::PREDICTED_CORES {
+                let m = harness::shard::makespan(&work, cores);
                 line!(o, "  {cores:>3} cores: {:>8.0} s ({:.1} min)", m, m / 60.0);
             }
             emit(&o)?;
@@ -1184,8 +1190,9 @@ fn cache_command(action: CacheAction) -> Res<()> {
     Ok(())
 }
 
-/// `restitution run … --shard I/N`: computes the runs of shard I (`harness::shard`) that the
-/// cache does not hold, stores them, and prints what was done; no reduction.
+/// `restitution run … --shard I/N`: computes the runs of shard I (`harness::shard`) that neither
+/// the cache nor the costs' store holds, stores them in the cache, and prints what was done; no
+/// reduction.
 fn run_shard(
     cases: &[(&'static dyn Reproduction, ReferenceData)],
     cfg: &RunConfig,
@@ -1194,13 +1201,18 @@ fn run_shard(
     shard: harness::shard::ShardId,
     threads: Option<usize>,
 ) -> Res<()> {
-    let list: Vec<&dyn Reproduction> = cases.iter().map(|(c, _)| *c).collect();
-    let work = harness::shard::work(&list, cfg, costs);
+    let plans: Vec<harness::Plan> = cases.par_iter().map(|(c, _)| harness::Plan::of(*c, cfg)).collect();
+    let list: Vec<(&dyn Reproduction, &harness::Plan)> = cases.iter().map(|(c, _)| *c).zip(&plans).collect();
+    let work = harness::shard::work(&list, costs);
     let parts = harness::shard::partition(&work, shard.count);
     let mine = &parts[shard.index - 1];
     let expected: f64 = mine.iter().map(|&i| work[i].cost_s).sum();
-    let todo: Vec<&harness::shard::Work> =
-        mine.iter().map(|&i| &work[i]).filter(|w| cache.lookup(&w.ns, cfg, &w.spec).is_none()).collect();
+    // A run either store holds is not computed again (the costs' store is usually the committed
+    // results/, which the merge folds the shard into).
+    let held = |w: &harness::shard::Work| {
+        cache.lookup(&w.ns, cfg, &w.spec).is_some() || costs.lookup(&w.ns, cfg, &w.spec).is_some()
+    };
+    let todo: Vec<&harness::shard::Work> = mine.iter().map(|&i| &work[i]).filter(|w| !held(w)).collect();
     let bar = ProgressBar::new(todo.len() as u64).with_style(
         ProgressStyle::with_template("{prefix} [{elapsed_precise}] {bar:30} {pos}/{len} runs  {msg}")
             .expect("valid template"),

@@ -17,7 +17,7 @@
 
 use super::cache::{write_atomic, RunRecord};
 use super::store::{self, StoreFile};
-use super::{run_namespace, Cache, Fidelity, HarnessError, Reproduction, RunConfig, RunSpec};
+use super::{run_namespace, Cache, Fidelity, HarnessError, Reproduction, RunSpec};
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -35,15 +35,17 @@ pub struct Work {
     pub measured: bool,
 }
 
-/// Every run `cases` plan at `cfg`, once each, with its cost from the store at `costs`
-/// (module docs).
-pub fn work(cases: &[&dyn Reproduction], cfg: &RunConfig, costs: &Cache) -> Vec<Work> {
+/// Every run of the plans `plans` (each case with its plan, as [`super::Plan::of`] builds it),
+/// once each, with its cost from the store at `costs` (module docs).
+pub fn work(plans: &[(&dyn Reproduction, &super::Plan)], costs: &Cache) -> Vec<Work> {
+    use rayon::prelude::*;
     let mut seen = HashSet::new();
     let mut out = Vec::new();
-    for case in cases {
-        let ns = run_namespace(*case);
-        let specs = case.runs(cfg);
-        let recorded: Vec<Option<f64>> = specs.iter().map(|s| costs.lookup(&ns, cfg, s).map(|r| r.wall_s)).collect();
+    for (case, plan) in plans {
+        let (cfg, ns) = (&plan.cfg, run_namespace(*case));
+        let specs = plan.specs.clone();
+        let recorded: Vec<Option<f64>> =
+            specs.par_iter().map(|s| costs.lookup(&ns, cfg, s).map(|r| r.wall_s)).collect();
         let known: Vec<f64> = recorded.iter().flatten().copied().collect();
         let estimate = (cfg.fidelity == Fidelity::Full)
             .then(|| case.full_cost_estimate_s())
@@ -78,6 +80,12 @@ pub fn partition(work: &[Work], n: usize) -> Vec<Vec<usize>> {
         shards[k].push(i);
     }
     shards
+}
+
+/// The makespan of `work` on `cores` cores running one run each at a time: the largest load of
+/// [`partition`] into `cores` shards, s (a prediction from the recorded run times).
+pub fn makespan(work: &[Work], cores: usize) -> f64 {
+    loads(work, &partition(work, cores)).into_iter().fold(0.0, f64::max)
 }
 
 /// The expected CPU seconds of each shard of `shards` over `work`.

@@ -76,6 +76,9 @@ pub enum FullCost {
     Unknown,
 }
 
+/// The core counts of the full tier's predicted wall time ([`Budget::predicted`]).
+pub const PREDICTED_CORES: [usize; 4] = [2, 16, 32, 64];
+
 /// The run-time budget of the quick and full tiers, one entry per case in report order.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Budget {
@@ -83,6 +86,12 @@ pub struct Budget {
     pub quick: Vec<CachedCost>,
     /// The full tier, per case.
     pub full: Vec<FullCost>,
+    /// The full tier's predicted wall time on each of [`PREDICTED_CORES`] cores, s: the
+    /// makespan of its runs dealt longest first, one run per core at a time
+    /// (`harness::shard::makespan`, from the recorded run times and the cases' estimates).
+    pub predicted: Vec<(usize, f64)>,
+    /// (runs with a recorded run time, runs) behind [`Budget::predicted`].
+    pub predicted_runs: (usize, usize),
 }
 
 fn budget_section(w: &mut String, b: &Budget) {
@@ -144,6 +153,18 @@ fn budget_section(w: &mut String, b: &Budget) {
         if unknown.is_empty() { String::new() } else { format!(", without {}", unknown.join(", ")) }
     );
     let _ = writeln!(w, "{}", full_goal_verdict(measured + estimated, &full_by_case));
+    if !b.predicted.is_empty() {
+        let cells: Vec<String> = b.predicted.iter().map(|(n, s)| format!("{n} cores ≈ {:.1} min", s / 60.0)).collect();
+        let _ = writeln!(
+            w,
+            "**Full tier on a cluster (predicted, not measured):** {} — the makespan of its {} runs dealt longest \
+             first to one run per core at a time (`restitution plan --full --shards N`, `harness::shard`), from the \
+             run times recorded for {} of them and the cases' estimates for the rest, as of this report's commit.\n",
+            cells.join(", "),
+            b.predicted_runs.1,
+            b.predicted_runs.0
+        );
+    }
 }
 
 /// The full-tier goal (30 min on 2 cores) against the summed full run time `total_s`:
