@@ -161,9 +161,12 @@ impl Reproduction for Case {
     }
 
     /// Full tier not cached: every full run (the `ch4` pool's, counted here as its first case,
-    /// and the polar sweep) at the measured CPU time of an impact, `shared::ch4::IMPACT_CPU_S`.
+    /// and the polar sweep) at the measured CPU time of an impact: `shared::ch4::LITERAL_IMPACT_CPU_S`
+    /// for the literal series, `shared::ch4::IMPACT_CPU_S` for the others.
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(ch4::IMPACT_CPU_S * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+        let runs = self.runs(&RunConfig::new(Fidelity::Full));
+        let literal = runs.iter().filter(|r| r.label.starts_with(&format!("{MAIN}_t"))).count();
+        Some(ch4::LITERAL_IMPACT_CPU_S * literal as f64 + ch4::IMPACT_CPU_S * (runs.len() - literal) as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
@@ -175,9 +178,9 @@ impl Reproduction for Case {
             ..Default::default()
         };
         // The present reading, a named variant (full fidelity).
-        if runs.iter().any(|r| ch4::is(r, PRESENT)) {
+        if ch4::has(runs, PRESENT) {
             let present = reduce_series(runs, PRESENT).map_err(fail)?;
-            super::shared::merge_variant(&mut out, present, ch4::PRESENT_NAME);
+            super::shared::merge_variant(&mut out, present, super::shared::PRESENT_NAME);
         }
         // Diagnostic: the present reading with the dissertation's literal sampling (Ch. 1.3, r
         // uniform in [0, R]).

@@ -281,7 +281,7 @@ impl Reproduction for Case {
         // (they are built on it: `shared::ch4::PRESENT`).
         let present = main_values(runs, PRESENT).map_err(fail)?;
         let (e, k) = (present.values["e_used"], present.values["inertia_factor"]);
-        super::shared::merge_variant(&mut out, present, ch4::PRESENT_NAME);
+        super::shared::merge_variant(&mut out, present, super::shared::PRESENT_NAME);
         let beta = |prefix: &str, name: &str| ch4::series(runs, prefix, "beta", name, "β");
         let base = beta(PRESENT, "beta (present)");
         // μ0 from the sliding-branch slope (Ch. 4.4) at δ = 2.15e-2 R, against the present
@@ -399,13 +399,7 @@ impl Reproduction for Case {
             ("n400", &small),
             ("n6400", &large),
         ] {
-            let (wall, n) = ch4::cost(runs, p);
-            out.notes.push(format!(
-                "{p}: β at cot γ = {:?}: {:?} ({n} impacts, {:.2} s each)",
-                s.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
-                s.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
-                wall / n.max(1) as f64
-            ));
+            out.notes.push(format!("{p}: {}", beta_note(s, runs, p)));
         }
         let failed = ch4::failures(runs);
         if !failed.is_empty() {
@@ -435,6 +429,17 @@ impl Reproduction for Case {
         out.series.extend([smooth, tri0, tri30, d0215, small, large, sq01, sq03]);
         Ok(out)
     }
+}
+
+/// "β at cot γ = […]: […] (n impacts, s each)" for the series `s` of the runs `prefix`.
+fn beta_note(s: &Series, runs: &[RunResult], prefix: &str) -> String {
+    let (wall, n) = ch4::cost(runs, prefix);
+    format!(
+        "β at cot γ = {:?}: {:?} ({n} impacts, {:.2} s each)",
+        s.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        s.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
+        wall / n.max(1) as f64
+    )
 }
 
 /// β pooled over the samples at cot γ = 2, 3.33, 5 ([`PLATEAU_TANS`]) of series `prefix`.
@@ -521,13 +526,7 @@ fn main_values(runs: &[RunResult], prefix: &str) -> Result<Outcome, String> {
     if !failed.is_empty() {
         out.notes.push(format!("{} of {} runs failed: {}", failed.len(), runs.len(), failed.join("; ")));
     }
-    let (wall, n) = ch4::cost(runs, prefix);
-    out.notes.push(format!(
-        "β at cot γ = {:?}: {:?} ({n} impacts, {:.2} s each)",
-        main.points.iter().map(|q| (q.x * 1e3).round() / 1e3).collect::<Vec<_>>(),
-        main.points.iter().map(|q| (q.mean * 1e3).round() / 1e3).collect::<Vec<_>>(),
-        wall / n.max(1) as f64
-    ));
+    out.notes.push(beta_note(&main, runs, prefix));
     out.series.push(main);
     Ok(out)
 }

@@ -123,9 +123,9 @@ impl Reproduction for Case {
             ..Default::default()
         };
         // The present reading, a named variant (full fidelity).
-        if runs.iter().any(|r| ch4::is(r, PRESENT)) {
+        if ch4::has(runs, PRESENT) {
             let present = reduce_series(runs, PRESENT).map_err(fail)?;
-            super::shared::merge_variant(&mut out, present, ch4::PRESENT_NAME);
+            super::shared::merge_variant(&mut out, present, super::shared::PRESENT_NAME);
         }
         Ok(out)
     }

@@ -151,7 +151,7 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        let mut runs = c5::literal_plan(cfg, ("soft", SOFT));
+        let mut runs = c5::literal_plan(cfg, MAIN_SOFT, SOFT);
         runs.extend(c5::stiff_plan(cfg));
         // The bond-length reading's failure, tested at both fidelities.
         runs.extend(PROBE_PSI1.iter().map(|&p| c5::run("probe", SOFT, p, SPEED, 0, cfg)));
@@ -178,10 +178,10 @@ impl Reproduction for Case {
     }
 
     /// Full tier when not cached (the `ch5` pool's soft-wall runs are counted here): the plan's
-    /// runs at 1.68 s each, measured with `--samples 20` (commit 4c437e73: 532 runs, 892 s of summed run
-    /// time).
+    /// runs at 2.09 s each, the committed full cache's mean (2026-12-22: 2992 runs, 6257 s of
+    /// summed run time, the literal sweep's 2.7 s an impact among them).
     fn full_cost_estimate_s(&self) -> Option<f64> {
-        Some(1.68 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
+        Some(2.09 * self.runs(&RunConfig::new(Fidelity::Full)).len() as f64)
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let mut out = sweep_values(runs, MAIN_SOFT, "soft wall, |v| = 0.1 c, literal reading");
@@ -193,9 +193,9 @@ impl Reproduction for Case {
         };
         // The present reading, a named variant (full fidelity), and the baseline of the Ch. 5.4
         // variants below (they are built on it).
-        if c5::tally(runs, STIFF).0 + c5::tally(runs, STIFF).1 > 0 {
+        if c5::has(runs, STIFF) {
             let present = sweep_values(runs, STIFF, "soft wall, |v| = 0.1 c, present reading");
-            super::shared::merge_variant(&mut out, present, c5::PRESENT_NAME);
+            super::shared::merge_variant(&mut out, present, super::shared::PRESENT_NAME);
         }
         out.notes
             .push(c5::failure_note("soft wall, |v| = 0.1 c, bond-length reading (probe)", &c5::tally(runs, "probe")));

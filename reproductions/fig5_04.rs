@@ -65,7 +65,7 @@ impl Reproduction for Case {
     }
 
     fn runs(&self, cfg: &RunConfig) -> Vec<RunSpec> {
-        let mut runs = c5::literal_plan(cfg, ("soft", c5::SOFT));
+        let mut runs = c5::literal_plan(cfg, c5::MAIN_SOFT, c5::SOFT);
         runs.extend(c5::stiff_plan(cfg));
         runs
     }
@@ -83,9 +83,8 @@ impl Reproduction for Case {
             ..Default::default()
         };
         // The present reading, a named variant (full fidelity).
-        let (ok, failed, ..) = c5::tally(runs, c5::STIFF);
-        if ok + failed > 0 {
-            super::shared::merge_variant(&mut out, mu_values(runs, c5::STIFF), c5::PRESENT_NAME);
+        if c5::has(runs, c5::STIFF) {
+            super::shared::merge_variant(&mut out, mu_values(runs, c5::STIFF), super::shared::PRESENT_NAME);
         }
         Ok(out)
     }

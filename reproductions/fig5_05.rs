@@ -75,12 +75,12 @@
 //! **Reference data:** `reference-data/fig5_05.json`.
 
 use super::shared::ch5::{self as c5, Reading, HARD, SPEED};
+use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// Label prefix of the judged sweep: the literal reading's (`shared::ch5::literal_run`).
-const MAIN: &str = "lit_hard";
+const MAIN: &str = c5::MAIN_HARD;
 /// Label prefix of the present reading's sweep (the variant `present`).
 const PRESENT: &str = "hard";
-use crate::harness::{Fidelity, HarnessError, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec};
 
 /// The reading of the spring constants (`shared::ch5::Reading`): the stiff reading, as Figs 5.2,
 /// 5.4 and 5.7 (module doc, "Readings").
@@ -135,9 +135,9 @@ impl Reproduction for Case {
         let mut runs: Vec<RunSpec> = match cfg.fidelity {
             Fidelity::Quick => psi1(cfg)
                 .into_iter()
-                .flat_map(|(p, n)| (0..n).map(move |k| c5::literal_run(cfg, ("hard", HARD), p, k)))
+                .flat_map(|(p, n)| (0..n).map(move |k| c5::literal_run(cfg, MAIN, HARD, p, k)))
                 .collect(),
-            Fidelity::Full => c5::literal_plan(cfg, ("hard", HARD)),
+            Fidelity::Full => c5::literal_plan(cfg, MAIN, HARD),
         };
         // The present reading, a named variant (full fidelity).
         if cfg.fidelity == Fidelity::Full {
@@ -164,9 +164,8 @@ impl Reproduction for Case {
             ..Default::default()
         };
         // The present reading, a named variant (full fidelity).
-        let (ok, failed, ..) = c5::tally(runs, PRESENT);
-        if ok + failed > 0 {
-            super::shared::merge_variant(&mut out, hard_values(runs, PRESENT), c5::PRESENT_NAME);
+        if c5::has(runs, PRESENT) {
+            super::shared::merge_variant(&mut out, hard_values(runs, PRESENT), super::shared::PRESENT_NAME);
         }
         out.notes.push(
             "Fig. 5.5's caption reads 'The relation between Ψ1 and μ in the case of hard wall'; the text (Ch. 5.4) \

@@ -1028,9 +1028,7 @@ fn dispatch(cmd: Command) -> Res<()> {
             let cases = resolve(&ids)?;
             let cfg = RunConfig::new(fidelity.get());
             let costs = Cache::read_only(&cache);
-            let plans: Vec<harness::Plan> = cases.par_iter().map(|(c, _)| harness::Plan::of(*c, &cfg)).collect();
-            let list: Vec<(&dyn Reproduction, &harness::Plan)> = cases.iter().map(|(c, _)| *c).zip(&plans).collect();
-            let work = harness::shard::work(&list, &costs);
+            let work = shard_work(&cases, &cfg, &costs);
             let measured = work.iter().filter(|w| w.measured).count();
             let total: f64 = work.iter().map(|w| w.cost_s).sum();
             let mut o = String::new();
@@ -1190,6 +1188,17 @@ fn cache_command(action: CacheAction) -> Res<()> {
     Ok(())
 }
 
+/// The runs of `cases` at `cfg` with their costs from `costs` (`harness::shard::work`).
+fn shard_work(
+    cases: &[(&'static dyn Reproduction, ReferenceData)],
+    cfg: &RunConfig,
+    costs: &Cache,
+) -> Vec<harness::shard::Work> {
+    let plans: Vec<harness::Plan> = cases.par_iter().map(|(c, _)| harness::Plan::of(*c, cfg)).collect();
+    let list: Vec<(&dyn Reproduction, &harness::Plan)> = cases.iter().map(|(c, _)| *c).zip(&plans).collect();
+    harness::shard::work(&list, costs)
+}
+
 /// `restitution run … --shard I/N`: computes the runs of shard I (`harness::shard`) that neither
 /// the cache nor the costs' store holds, stores them in the cache, and prints what was done; no
 /// reduction.
@@ -1201,9 +1210,7 @@ fn run_shard(
     shard: harness::shard::ShardId,
     threads: Option<usize>,
 ) -> Res<()> {
-    let plans: Vec<harness::Plan> = cases.par_iter().map(|(c, _)| harness::Plan::of(*c, cfg)).collect();
-    let list: Vec<(&dyn Reproduction, &harness::Plan)> = cases.iter().map(|(c, _)| *c).zip(&plans).collect();
-    let work = harness::shard::work(&list, costs);
+    let work = shard_work(cases, cfg, costs);
     let parts = harness::shard::partition(&work, shard.count);
     let mine = &parts[shard.index - 1];
     let expected: f64 = mine.iter().map(|&i| work[i].cost_s).sum();

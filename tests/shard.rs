@@ -23,6 +23,17 @@ fn restitution(args: &[&str], cache: &Path) -> std::process::Output {
     out
 }
 
+/// `restitution cache merge DIRS --into INTO`.
+fn merge(dirs: &[&Path], into: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_restitution"))
+        .args(["cache", "merge"])
+        .args(dirs)
+        .arg("--into")
+        .arg(into)
+        .output()
+        .expect("run restitution cache merge")
+}
+
 /// Every valid record under `dir`, by (store file relative to `dir`, seed, label).
 fn records(dir: &Path) -> BTreeMap<(PathBuf, u64, String), restitution::harness::RunRecord> {
     let mut out = BTreeMap::new();
@@ -64,13 +75,7 @@ fn two_shards_merged_equal_one_run() {
     let (ra, rb) = (records(&a), records(&b));
     assert!(!ra.is_empty() && !rb.is_empty(), "both shards hold runs");
     assert!(ra.keys().all(|k| !rb.contains_key(k)), "no run in both shards");
-    let m = Command::new(env!("CARGO_BIN_EXE_restitution"))
-        .args(["cache", "merge"])
-        .args([&a, &b])
-        .arg("--into")
-        .arg(&merged)
-        .output()
-        .unwrap();
+    let m = merge(&[&a, &b], &merged);
     assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
     // One unsharded run.
     let mut args = vec!["run"];
@@ -86,13 +91,7 @@ fn two_shards_merged_equal_one_run() {
     assert_eq!(verdicts(&merged, &root.join("m.json")), verdicts(&single, &root.join("s.json")));
     // Merging again changes nothing.
     let before = std::fs::read(store::files(&merged)[0].clone()).unwrap();
-    let again = Command::new(env!("CARGO_BIN_EXE_restitution"))
-        .args(["cache", "merge"])
-        .args([&a, &b])
-        .arg("--into")
-        .arg(&merged)
-        .output()
-        .unwrap();
+    let again = merge(&[&a, &b], &merged);
     assert!(again.status.success());
     assert!(
         String::from_utf8_lossy(&again.stdout).contains("0 run(s) added"),
@@ -112,13 +111,7 @@ fn two_shards_merged_equal_one_run() {
         rec.error = Some("changed".into());
     }
     std::fs::write(&f, store::line_of(&rec) + "\n").unwrap();
-    let bad = Command::new(env!("CARGO_BIN_EXE_restitution"))
-        .args(["cache", "merge"])
-        .arg(&a)
-        .arg("--into")
-        .arg(&merged)
-        .output()
-        .unwrap();
+    let bad = merge(&[&a], &merged);
     assert!(!bad.status.success(), "a conflicting run must stop the merge");
     assert!(String::from_utf8_lossy(&bad.stderr).contains(&label), "{}", String::from_utf8_lossy(&bad.stderr));
     let _ = std::fs::remove_dir_all(&root);

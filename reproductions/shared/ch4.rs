@@ -144,11 +144,9 @@ pub const E_RANGE: (f64, f64) = (2.5, 6.0);
 pub const MAIN: &str = LITERAL;
 /// Label prefix of the present reading's series (`SurfaceReading::PRESENT`: the rough random
 /// disk of 1600 points as every Ch. 4 run was built before 2026-12-21), kept as the named
-/// variant [`PRESENT_NAME`]; the Ch. 4.4 variants of fig4_05 and fig4_06 (polar sampling,
+/// variant `present` (`shared::PRESENT_NAME`); the Ch. 4.4 variants of fig4_05 and fig4_06 (polar sampling,
 /// smooth, triangular, δ, size, square) are built on it and compared with it.
 pub const PRESENT: &str = "rough";
-/// Name of the present reading's variant: its values are `<value>_present`.
-pub const PRESENT_NAME: &str = "present";
 
 /// tan γ of the angle grid. Quick: ten angles from 5.7° to 80.5°, five of them at cot γ ≥ 2.5
 /// (the e average and the large-cot region) and four at cot γ ≤ 1 (Walton's sliding branch).
@@ -172,6 +170,10 @@ pub const METHOD: Method = Method::VelocityVerlet;
 /// CPU seconds of one 1600 + 1600-point impact with [`METHOD`] at [`DT`] (the quick tier's
 /// 108 impacts, commit 06a89d8e: 46 s of summed run time); the cases' full-cost estimates use it.
 pub const IMPACT_CPU_S: f64 = 0.43;
+/// CPU seconds of one impact of the literal reading's series ([`main_plan`]; fig4_05's full
+/// cache, 2026-12-22: 2362.9 s for 1400 impacts): its hull-topped wall and ringless disk make
+/// the contact search ≈ 4× dearer than the present reading's.
+pub const LITERAL_IMPACT_CPU_S: f64 = 1.69;
 /// The time step of the plan's impacts, R/c (the dissertation's, Ch. 4.1: "Δt ≃ 10⁻³ R/c").
 pub const DT: f64 = 1e-3;
 
@@ -244,6 +246,11 @@ pub fn present_plan(cfg: &RunConfig) -> Vec<RunSpec> {
         }
     }
     runs
+}
+
+/// Whether `runs` hold any run of series `prefix` ([`is`]).
+pub fn has(runs: &[RunResult], prefix: &str) -> bool {
+    runs.iter().any(|r| is(r, prefix))
 }
 
 /// The runs of series `prefix` among `runs` (cloned), for a reduction of one series alone.

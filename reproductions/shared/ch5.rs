@@ -167,35 +167,30 @@ pub fn run_in_read(
     RunSpec { label: format!("{prefix}_p{psi1}_s{sample}"), coords, job: Job::impact(scene) }
 }
 
-/// Label prefix of the literal reading's sweeps (`lit_soft`, `lit_hard`: `sens_ch5`'s `lit`
-/// cells, whose runs they share).
-pub const LITERAL: &str = "lit";
-
 /// Label prefix of the soft-wall sweep the entries of Figs 5.2, 5.4 and 5.7 judge: the literal
-/// reading's (since 2026-12-22; "Readings of the text" above).
+/// reading's (since 2026-12-22; "Readings of the text" above). `sens_ch5`'s `lit` cells on the
+/// soft wall share its runs.
 pub const MAIN_SOFT: &str = "lit_soft";
+/// Label prefix of the hard-wall sweep the entries of Fig. 5.5 judge: the literal reading's.
+pub const MAIN_HARD: &str = "lit_hard";
 
-/// Name of the present reading's variant (`SurfaceReading::PRESENT` in the stiff reading, the
-/// sweep [`STIFF`]): its values are `<value>_present`.
-pub const PRESENT_NAME: &str = "present";
-
-/// One impact of the literal reading (`presets::SurfaceReading::literal_ch5`) on wall
-/// `(name, k_a^(w)/k_a^(d))` at Ψ₁ = `psi1`, label `lit_<name>_p<Ψ₁>_s<sample>`.
-pub fn literal_run(cfg: &RunConfig, wall: (&str, f64), psi1: f64, sample: u64) -> RunSpec {
+/// One impact of the literal reading (`presets::SurfaceReading::literal_ch5`) on a wall
+/// k_a^(w)/k_a^(d) = `wall` at Ψ₁ = `psi1`, label `<prefix>_p<Ψ₁>_s<sample>` ([`MAIN_SOFT`],
+/// [`MAIN_HARD`]).
+pub fn literal_run(cfg: &RunConfig, prefix: &str, wall: f64, psi1: f64, sample: u64) -> RunSpec {
     let reading = presets::SurfaceReading::literal_ch5();
-    let prefix = format!("{LITERAL}_{}", wall.0);
-    run_in_read(Reading::Stiff, &prefix, (wall.1, psi1, SPEED), POINTS, sample, cfg, Some(&reading))
+    run_in_read(Reading::Stiff, prefix, (wall, psi1, SPEED), POINTS, sample, cfg, Some(&reading))
 }
 
-/// The literal reading's sweep on wall `(name, k_a^(w)/k_a^(d))`: quick [`QUICK_PSI1`] × 3
-/// samples, full [`FULL_PSI1`] × 100 (the dissertation's count).
-pub fn literal_plan(cfg: &RunConfig, wall: (&str, f64)) -> Vec<RunSpec> {
+/// The literal reading's sweep (`prefix`, wall k_a^(w)/k_a^(d) = `wall`): quick [`QUICK_PSI1`]
+/// × 3 samples, full [`FULL_PSI1`] × 100 (the dissertation's count).
+pub fn literal_plan(cfg: &RunConfig, prefix: &str, wall: f64) -> Vec<RunSpec> {
     let psi: &[f64] = match cfg.fidelity {
         Fidelity::Quick => &QUICK_PSI1,
         Fidelity::Full => &FULL_PSI1,
     };
     let n = super::samples(cfg, 3, 100);
-    psi.iter().flat_map(|&p| (0..n).map(move |k| literal_run(cfg, wall, p, k))).collect()
+    psi.iter().flat_map(|&p| (0..n).map(move |k| literal_run(cfg, prefix, wall, p, k))).collect()
 }
 
 /// Ψ₁ of the quick soft-wall sweep: enough angles for every reduction of Figs 5.2, 5.4
@@ -233,6 +228,11 @@ pub fn series(runs: &[RunResult], prefix: &str, obs: &str, name: &str) -> Series
         .filter_map(|r| r.get(obs).map(|v| (r.spec.coord("psi1"), v)))
         .collect();
     Series::from_samples(name, obs, &s)
+}
+
+/// Whether `runs` hold any run whose label starts with `prefix`.
+pub fn has(runs: &[RunResult], prefix: &str) -> bool {
+    runs.iter().any(|r| r.spec.label.starts_with(prefix))
 }
 
 /// How the runs with `prefix` ended: (succeeded, failed, first failure, CPU seconds).

@@ -26,6 +26,11 @@ pub fn samples(cfg: &RunConfig, quick: usize, full: usize) -> u64 {
     }
 }
 
+/// Name of the present reading's variant in Figs 4.5–4.7 and 5.2–5.7 (the surfaces every run used
+/// before 2026-12-21, kept beside the literal reading the entries judge): its values are
+/// `<value>_present` ([`merge_variant`]).
+pub const PRESENT_NAME: &str = "present";
+
 /// Merges the outcome `variant` of a named variant (a reading kept beside the one the entries
 /// judge) into `out`: its values, fits, pending quantities and discrete flags as
 /// `<key>_<name>`, its series and curves with ` (<name>)` appended to their names, its notes

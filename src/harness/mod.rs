@@ -897,6 +897,27 @@ mod tests {
     }
 
     #[test]
+    fn a_stored_case_is_rewritten_only_when_more_than_its_elapsed_time_changes() {
+        let root = std::env::temp_dir().join(format!("restitution-store-case-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        let cache = Cache::at(&root);
+        let path = root.join("fig9_01/full/case.json");
+        let mut c = case_with(&[(Verdict::Reproduced, false)]);
+        c.elapsed_s = 1.5;
+        cache.store_case(&c).unwrap();
+        let first = std::fs::read_to_string(&path).unwrap();
+        c.elapsed_s = 2.5;
+        cache.store_case(&c).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), first, "only elapsed_s changed: left as it is");
+        c.cached_runs = 7;
+        cache.store_case(&c).unwrap();
+        let third = std::fs::read_to_string(&path).unwrap();
+        assert_ne!(third, first, "another field changed: rewritten");
+        assert!(third.contains("\"elapsed_s\": 2.5"), "with the new elapsed time");
+        let _ = std::fs::remove_dir_all(&root);
+    }
+
+    #[test]
     fn case_labels_count_every_verdict() {
         use Verdict::*;
         let c = case_with(&[(Reproduced, false), (Reproduced, false), (Inconclusive, false), (Deviates, true)]);

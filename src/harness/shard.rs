@@ -43,22 +43,25 @@ pub fn work(plans: &[(&dyn Reproduction, &super::Plan)], costs: &Cache) -> Vec<W
     let mut out = Vec::new();
     for (case, plan) in plans {
         let (cfg, ns) = (&plan.cfg, run_namespace(*case));
-        let specs = plan.specs.clone();
+        // A run a pool's earlier case already listed is neither listed nor looked up again.
+        let fresh: Vec<&RunSpec> = plan.specs.iter().filter(|s| seen.insert((ns.clone(), s.label.clone()))).collect();
         let recorded: Vec<Option<f64>> =
-            specs.par_iter().map(|s| costs.lookup(&ns, cfg, s).map(|r| r.wall_s)).collect();
+            fresh.par_iter().map(|s| costs.lookup(&ns, cfg, s).map(|r| r.wall_s)).collect();
         let known: Vec<f64> = recorded.iter().flatten().copied().collect();
         let estimate = (cfg.fidelity == Fidelity::Full)
             .then(|| case.full_cost_estimate_s())
             .flatten()
-            .filter(|s| *s > 0.0 && !specs.is_empty())
-            .map(|s| s / specs.len() as f64)
+            .filter(|s| *s > 0.0 && !plan.specs.is_empty())
+            .map(|s| s / plan.specs.len() as f64)
             .or_else(|| (!known.is_empty()).then(|| known.iter().sum::<f64>() / known.len() as f64))
             .unwrap_or(1.0);
-        for (spec, rec) in specs.into_iter().zip(recorded) {
-            if !seen.insert((ns.clone(), spec.label.clone())) {
-                continue;
-            }
-            out.push(Work { ns: ns.clone(), cost_s: rec.unwrap_or(estimate), measured: rec.is_some(), spec });
+        for (spec, rec) in fresh.into_iter().zip(recorded) {
+            out.push(Work {
+                ns: ns.clone(),
+                cost_s: rec.unwrap_or(estimate),
+                measured: rec.is_some(),
+                spec: spec.clone(),
+            });
         }
     }
     out
