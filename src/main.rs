@@ -196,9 +196,20 @@ enum Command {
         /// Timed repeats (the median is reported), 1 to 1000.
         #[arg(long, default_value_t = 5, allow_hyphen_values = true, value_parser = whole::<usize>)]
         repeats: usize,
-        /// JSON output: {"cases": [...]}.
+        /// JSON output: {"cases": [...], "floors": [...], "c_kernel": …, "ensemble": …}.
         #[arg(long)]
         json: bool,
+        /// Also run the plain C kernel built by ../shared/bench/build_kernel.sh (e.g.
+        /// /tmp/kernel/spring_native), alternating with our model-A velocity Verlet step.
+        #[arg(long, requires = "c_net")]
+        c_kernel: Option<PathBuf>,
+        /// The C kernel's network file: the 1459-point disk tri20.net of gen_networks.py.
+        #[arg(long, requires = "c_kernel")]
+        c_net: Option<PathBuf>,
+        /// Also measure the parallel efficiency of this many independent impacts on 1 and 2
+        /// threads (2 to 64; 8 takes ≈ 10 s per repeat).
+        #[arg(long, allow_hyphen_values = true, value_parser = whole::<usize>)]
+        ensemble: Option<usize>,
     },
 }
 
@@ -1052,42 +1063,99 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
             emit(&o)?;
         }
-        Command::Bench { steps, repeats, json } => {
+        Command::Bench { steps, repeats, json, c_kernel, c_net, ensemble } => {
             if !(1..=MAX_BENCH.0).contains(&steps) {
                 return Err(ParamError::new("--steps", format!("must be 1 to {}, got {steps}", MAX_BENCH.0)).into());
             }
             if !(1..=MAX_BENCH.1).contains(&repeats) {
                 return Err(ParamError::new("--repeats", format!("must be 1 to {}, got {repeats}", MAX_BENCH.1)).into());
             }
-            let cases = restitution::bench::run(steps, repeats)?;
+            if let Some(n) = ensemble.filter(|n| !(2..=64).contains(n)) {
+                return Err(ParamError::new("--ensemble", format!("must be 2 to 64 impacts, got {n}")).into());
+            }
+            for (flag, p) in [("--c-kernel", &c_kernel), ("--c-net", &c_net)] {
+                if let Some(p) = p.as_ref().filter(|p| !p.is_file()) {
+                    return Err(ParamError::new(flag, format!("{} is not a file", p.display())).into());
+                }
+            }
+            let mut r = restitution::bench::run(steps, repeats)?;
+            if let (Some(bin), Some(net)) = (&c_kernel, &c_net) {
+                r.c_kernel = Some(
+                    restitution::bench::c_kernel(bin, net, repeats).map_err(|e| ParamError::new("--c-kernel", e))?,
+                );
+            }
+            if let Some(n) = ensemble {
+                r.ensemble = Some(
+                    restitution::bench::ensemble_efficiency(n, repeats.min(3))
+                        .map_err(|e| ParamError::new("--ensemble", e))?,
+                );
+            }
             let mut o = String::new();
             if json {
-                line!(o, "{}", serde_json::json!({ "cases": cases }));
+                line!(o, "{}", serde_json::to_string(&r).expect("serialisable"));
             } else {
                 line!(
                     o,
-                    "{:<30} {:<16} {:>7} {:>8} {:>7} {:>10} {:>12} {:>14}",
+                    "{:<28} {:<16} {:>6} {:>6} {:>6} {:>9} {:>9} {:>9} {:>7} {:>10} {:>10} {:>8} {:>12} {:>9}",
                     "case",
                     "integrator",
                     "points",
-                    "springs",
+                    "kernel",
                     "steps",
                     "ns/spring",
+                    "sse2",
+                    "floor",
+                    "/floor",
                     "ns/pt-step",
-                    "pt-steps/s"
+                    "previous",
+                    "speedup",
+                    "pt-steps/s",
+                    "contact"
                 );
-                for c in cases {
+                for c in &r.cases {
                     line!(
                         o,
-                        "{:<30} {:<16} {:>7} {:>8} {:>7} {:>10.3} {:>12.3} {:>14.4e}",
+                        "{:<28} {:<16} {:>6} {:>6} {:>6} {:>9.3} {:>9.3} {:>9.3} {:>7.3} {:>10.3} {:>10.3} {:>8.3} {:>12.4e} {:>4.1}/{:<4.1}",
                         c.name,
                         c.integrator,
                         c.points,
-                        c.springs,
+                        c.kernel,
                         c.steps,
                         c.ns_per_spring,
+                        c.ns_per_spring_sse2,
+                        c.floor_ns_per_spring,
+                        c.spring_to_floor,
                         c.ns_per_point_step,
-                        c.point_steps_per_s
+                        c.ns_per_point_step_previous,
+                        c.speedup,
+                        c.point_steps_per_s,
+                        100.0 * c.contact_share,
+                        100.0 * c.contact_share_previous
+                    );
+                }
+                line!(o, "ns/spring: the bond pass alone (current kernel; sse2: the previous kernel); floor: exact packed sqrt + div per spring at the current width, no memory traffic");
+                line!(o, "ns/pt-step: whole steps, fused passes (previous: separate passes, sse2 kernel; same bits); contact: walls + contacts, % of a step now/previous");
+                for (k, f) in &r.floors {
+                    line!(o, "floor {k}: {f:.3} ns per spring (4236 springs)");
+                }
+                if let Some(c) = &r.c_kernel {
+                    line!(
+                        o,
+                        "C kernel `{}`: {:.3} ns per point-step, {:.2}× ours (model A, velocity Verlet)",
+                        c.command,
+                        c.ns_per_point_step,
+                        c.ratio_to_ours
+                    );
+                }
+                if let Some(e) = &r.ensemble {
+                    line!(
+                        o,
+                        "ensemble of {} impacts ({}): {:.2} s on 1 thread, {:.2} s on 2, parallel efficiency {:.1} %",
+                        e.runs,
+                        e.scene,
+                        e.t1_s,
+                        e.t2_s,
+                        100.0 * e.efficiency
                     );
                 }
             }

@@ -6,7 +6,7 @@ pub mod springs;
 pub mod surface;
 pub mod walls;
 
-pub use springs::{DashpotMode, SpringLaw, Springs};
+pub use springs::{DashpotMode, Kernel, SpringLaw, Springs};
 pub use surface::{ContactSummary, FoldRule, SpringEnds, SurfaceContact};
 pub use walls::{BodyForce, PotentialWall};
 
@@ -113,6 +113,11 @@ impl Model {
     /// Writes the total force on every point into `f` (interleaved, overwriting it).
     fn accumulate(&mut self, s: &State, f: &mut [f64]) -> Result<(), Fault> {
         f.fill(0.0);
+        self.add_to(s, f)
+    }
+
+    /// Adds the total force on every point to `f` (the fused steppers' entry: `f` is zero).
+    fn add_to(&mut self, s: &State, f: &mut [f64]) -> Result<(), Fault> {
         self.springs.add_forces(&s.q, &s.v, f);
         let it = self.add_wall_and_contact_forces(s, f)?;
         for b in &self.body_forces {
@@ -219,5 +224,13 @@ impl Dynamics for Model {
         self.accumulate_fast(s, a)?;
         self.scale_by_inverse_mass(a);
         Ok(())
+    }
+
+    fn inverse_masses(&self) -> Option<&[f64]> {
+        Some(&self.inv_mass)
+    }
+
+    fn add_forces(&mut self, _t: f64, s: &State, f: &mut [f64]) -> Result<(), Fault> {
+        self.add_to(s, f)
     }
 }

@@ -43,6 +43,10 @@ pub struct SpringLaw {
 pub struct Springs {
     i: Vec<u32>,
     j: Vec<u32>,
+    /// 2i and 2j: the interleaved coordinate offsets, so that the AVX pass addresses a point
+    /// with one scaled index and no shift.
+    i2: Vec<u32>,
+    j2: Vec<u32>,
     rest: Vec<f64>,
     ka: Vec<f64>,
     kb: Vec<f64>,
@@ -51,6 +55,69 @@ pub struct Springs {
     damped: bool,
     dashpot: DashpotMode,
     n_points: usize,
+    kernel: Kernel,
+}
+
+/// Which implementation of the undamped bond pass [`Springs::add_forces`] runs. Every kernel
+/// performs the scalar reference's operations in its order (IEEE subtraction, multiplication,
+/// addition, square root and division, each correctly rounded, no fused multiply–add), so all
+/// give bit-identical forces (property-tested); they differ only in speed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kernel {
+    /// The widest this CPU runs: [`Kernel::Avx`] where the CPU has AVX, else [`Kernel::Sse2`].
+    #[default]
+    Auto,
+    /// One spring at a time, bounds-checked ([`Springs::add_forces_reference`]).
+    Scalar,
+    /// Two springs per packed 128-bit square root and division (x86-64 baseline).
+    Sse2,
+    /// Four springs per packed 256-bit square root and division (x86-64 with AVX, detected at
+    /// run time; falls back to [`Kernel::Sse2`] elsewhere).
+    Avx,
+}
+
+impl Kernel {
+    /// The kernel that actually runs on this CPU for this choice (never `Auto`).
+    pub fn resolve(self) -> Kernel {
+        match self {
+            Kernel::Auto | Kernel::Avx if avx_available() => Kernel::Avx,
+            Kernel::Auto | Kernel::Avx => Kernel::Sse2,
+            k => k,
+        }
+    }
+
+    /// Short name (`scalar`, `sse2`, `avx`, `auto`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Kernel::Auto => "auto",
+            Kernel::Scalar => "scalar",
+            Kernel::Sse2 => "sse2",
+            Kernel::Avx => "avx",
+        }
+    }
+
+    /// Lanes per packed square root and division.
+    pub fn lanes(self) -> usize {
+        match self.resolve() {
+            Kernel::Avx => 4,
+            Kernel::Sse2 => 2,
+            _ => 1,
+        }
+    }
+}
+
+/// Whether this CPU runs AVX (cached by the standard library after the first query).
+#[inline]
+pub fn avx_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 impl Springs {
@@ -64,8 +131,11 @@ impl Springs {
     pub fn push(&mut self, i: u32, j: u32, rest: f64, law: SpringLaw) {
         assert!((i as usize) < self.n_points && (j as usize) < self.n_points && i != j);
         assert!(rest > 0.0 && rest.is_finite());
+        assert!(i.max(j) < u32::MAX / 2, "point index {} too large for the packed passes", i.max(j));
         self.i.push(i);
         self.j.push(j);
+        self.i2.push(2 * i);
+        self.j2.push(2 * j);
         self.rest.push(rest);
         self.ka.push(law.ka);
         self.kb.push(law.kb);
@@ -109,6 +179,17 @@ impl Springs {
         self.n_points
     }
 
+    /// The bond-pass kernel in use (default [`Kernel::Auto`]).
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
+    }
+
+    /// Chooses the bond-pass kernel (the results are the same bits whichever runs; benchmarks
+    /// compare them).
+    pub fn set_kernel(&mut self, kernel: Kernel) {
+        self.kernel = kernel;
+    }
+
     /// Natural length of spring `b`.
     pub fn rest(&self, b: usize) -> f64 {
         self.rest[b]
@@ -125,6 +206,8 @@ impl Springs {
         self.eta = perm(&self.eta);
         self.i = idx.iter().map(|&b| self.i[b]).collect();
         self.j = idx.iter().map(|&b| self.j[b]).collect();
+        self.i2 = self.i.iter().map(|&i| 2 * i).collect();
+        self.j2 = self.j.iter().map(|&j| 2 * j).collect();
     }
 
     /// Adds the spring forces (forces, not accelerations) to `f`. Positions `q`,
@@ -137,9 +220,106 @@ impl Springs {
             assert!(v.len() == n2);
             self.forces_general(q, v, f);
         } else if self.nonlinear {
-            self.pass::<true>(q, f);
+            self.pass_with::<true>(self.kernel.resolve(), q, f);
         } else {
-            self.pass::<false>(q, f);
+            self.pass_with::<false>(self.kernel.resolve(), q, f);
+        }
+    }
+
+    fn pass_with<const QUARTIC: bool>(&self, kernel: Kernel, q: &[f64], f: &mut [f64]) {
+        match kernel {
+            Kernel::Scalar => self.add_forces_reference(q, f),
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `resolve` yields Avx only where the CPU reports AVX.
+            Kernel::Avx => unsafe { self.pass_avx::<QUARTIC>(q, f) },
+            _ => self.pass::<QUARTIC>(q, f),
+        }
+    }
+
+    /// The AVX bond pass: four springs per packed 256-bit square root and division, the
+    /// operations of [`Springs::pass`] (and of the scalar reference) lane by lane. Springs
+    /// b and b + 2 share one 256-bit register of bond vectors, b + 1 and b + 3 the other,
+    /// so that the squared lengths come out in spring order with in-lane unpacks only; the
+    /// force updates are the same sequential 128-bit load–add–stores, in spring order.
+    ///
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn pass_avx<const QUARTIC: bool>(&self, q: &[f64], f: &mut [f64]) {
+        use std::arch::x86_64::*;
+        let m = self.len();
+        let qp = q.as_ptr();
+        let fp = f.as_mut_ptr();
+        let mut b = 0;
+        // The force on the first end of the current run of springs sharing it (bonds are
+        // sorted by it), kept in a register: ends differ within a spring, so no other update
+        // in the run touches it, and its additions happen in the reference's order.
+        let mut cur = 0usize;
+        // SAFETY: f holds 2 n_points ≥ 2 values (n_points ≥ 2 when any spring exists; the loop
+        // below does not run otherwise, and `acc` is stored back unchanged).
+        let mut acc = if m > 0 { unsafe { _mm_loadu_pd(fp) } } else { _mm_setzero_pd() };
+        while b + 3 < m {
+            // SAFETY: b + 3 < m, the length of every bond array; point indices were checked in
+            // `push` and q, f hold 2 n_points values (checked in `add_forces`).
+            unsafe {
+                let ix = |k: usize| *self.i2.get_unchecked(b + k) as usize;
+                let jx = |k: usize| *self.j2.get_unchecked(b + k) as usize;
+                let (i0, i1, i2, i3) = (ix(0), ix(1), ix(2), ix(3));
+                let (j0, j1, j2, j3) = (jx(0), jx(1), jx(2), jx(3));
+                let d = |i: usize, j: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(j)), _mm_loadu_pd(qp.add(i)));
+                // [dx0, dy0, dx2, dy2] and [dx1, dy1, dx3, dy3].
+                let d02 = _mm256_set_m128d(d(i2, j2), d(i0, j0));
+                let d13 = _mm256_set_m128d(d(i3, j3), d(i1, j1));
+                let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
+                // [dx² + dy²] of springs b … b + 3, in order, summed in the reference's order.
+                let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
+                let r = _mm256_sqrt_pd(r2);
+                let ka = _mm256_loadu_pd(self.ka.as_ptr().add(b));
+                let l0 = _mm256_loadu_pd(self.rest.as_ptr().add(b));
+                let s = if QUARTIC {
+                    let kb = _mm256_loadu_pd(self.kb.as_ptr().add(b));
+                    let x = _mm256_sub_pd(r, l0);
+                    let t = _mm256_mul_pd(x, _mm256_add_pd(ka, _mm256_mul_pd(_mm256_mul_pd(kb, x), x)));
+                    _mm256_div_pd(t, r)
+                } else {
+                    _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)))
+                };
+                // [s0, s0, s2, s2] × d02 and [s1, s1, s3, s3] × d13.
+                let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
+                let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
+                let (g0, g2) = (_mm256_castpd256_pd128(g02), _mm256_extractf128_pd::<1>(g02));
+                let (g1, g3) = (_mm256_castpd256_pd128(g13), _mm256_extractf128_pd::<1>(g13));
+                for (i, j, g) in [(i0, j0, g0), (i1, j1, g1), (i2, j2, g2), (i3, j3, g3)] {
+                    if i != cur {
+                        _mm_storeu_pd(fp.add(cur), acc);
+                        cur = i;
+                        acc = _mm_loadu_pd(fp.add(i));
+                    }
+                    acc = _mm_add_pd(acc, g);
+                    _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), g));
+                }
+            }
+            b += 4;
+        }
+        // SAFETY: `cur` is a checked point index (or 0 with `acc` = f[0], if no group ran).
+        unsafe { _mm_storeu_pd(fp.add(cur), acc) };
+        while b < m {
+            self.spring_scalar(b, q, f);
+            b += 1;
+        }
+    }
+
+    /// The undamped bond pass with a given kernel, whatever [`Springs::kernel`] says (for the
+    /// benchmarks and the bit-identity tests). Panics on a damped network (its pass is scalar).
+    pub fn add_forces_with(&self, kernel: Kernel, q: &[f64], f: &mut [f64]) {
+        let n2 = 2 * self.n_points;
+        assert!(q.len() == n2 && f.len() == n2, "spring pass: {} points, got {} coordinates", self.n_points, q.len());
+        assert!(!self.damped, "the packed kernels are for undamped springs");
+        if self.nonlinear {
+            self.pass_with::<true>(kernel.resolve(), q, f);
+        } else {
+            self.pass_with::<false>(kernel.resolve(), q, f);
         }
     }
 
@@ -329,11 +509,17 @@ mod tests {
         ) {
             let (s, q) = network(20, m, seed, if quartic { 3.0 } else { 0.0 });
             let (mut a, mut c) = (vec![0.0; 40], vec![0.0; 40]);
-            s.add_forces(&q, &[], &mut a);
             s.add_forces_reference(&q, &mut c);
-            for k in 0..40 {
-                prop_assert_eq!(a[k].to_bits(), c[k].to_bits());
+            for kernel in [Kernel::Auto, Kernel::Sse2, Kernel::Avx] {
+                a.fill(0.0);
+                s.add_forces_with(kernel, &q, &mut a);
+                for k in 0..40 {
+                    prop_assert_eq!(a[k].to_bits(), c[k].to_bits(), "kernel {}", kernel.resolve().name());
+                }
             }
+            a.fill(0.0);
+            s.add_forces(&q, &[], &mut a);
+            prop_assert_eq!(&a, &c);
         }
 
         #[test]

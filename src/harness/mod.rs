@@ -136,6 +136,16 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      the default the loop takes the same branches and performs the same floating-point \
      operations (test recontact). Checked by `restitution verify-cache` over every case.",
     ),
+    (
+        "289ffc53c951c0f5",
+        "before the fused steps and the AVX spring pass (2026-12-22): velocity Verlet, Forest–Ruth, \
+     PEFRL and RK4 fold the force buffer's zeroing and the inverse-mass scaling into their kick \
+     and drift passes (Dynamics::inverse_masses/add_forces), and the spring pass runs four \
+     springs per packed AVX square root and division with the first end's force kept in a \
+     register; every operation is the previous one, in its order, so the bits are the same \
+     (tests fused and packed_pass_is_bit_identical_to_the_scalar_reference). Checked by \
+     `restitution verify-cache` over every case.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).

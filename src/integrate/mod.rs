@@ -22,6 +22,7 @@
 //! with the slow forces at the new positions. A `Dynamics` without a split (everything slow)
 //! integrates as velocity Verlet at Δt.
 
+mod passes;
 mod state;
 pub use state::{deinterleave, interleave, Split, State};
 
@@ -44,6 +45,24 @@ pub trait Dynamics {
     fn fast_accelerations(&mut self, _t: f64, _state: &State, a: &mut [f64]) -> Result<(), Fault> {
         a.fill(0.0);
         Ok(())
+    }
+
+    /// For a system whose accelerations are its forces times fixed per-coordinate inverse
+    /// masses (point masses): those inverse masses. Then the steppers fuse their passes over
+    /// memory ([`Stepper::set_fused`]): they zero the force buffer inside the drift, call
+    /// [`Dynamics::add_forces`], and scale by the inverse masses inside the kick, which gives
+    /// the same bits as [`Dynamics::accelerations`] followed by the kick. Default: `None`
+    /// (the steppers call `accelerations`).
+    fn inverse_masses(&self) -> Option<&[f64]> {
+        None
+    }
+
+    /// Adds the forces (not accelerations) at `state` to `f`, which holds zeros on entry;
+    /// `accelerations` must equal these forces times [`Dynamics::inverse_masses`], coordinate
+    /// by coordinate. Called only when `inverse_masses` is `Some`; the default delegates to
+    /// `accelerations` (correct only for unit masses).
+    fn add_forces(&mut self, t: f64, state: &State, f: &mut [f64]) -> Result<(), Fault> {
+        self.accelerations(t, state, f)
     }
 }
 
@@ -165,6 +184,10 @@ pub struct Stepper {
     fast: Vec<f64>,
     /// Velocity Verlet and r-RESPA: `a` (and `fast`) hold a(x_n) from the previous step.
     cached: bool,
+    /// Whether the passes are fused where the dynamics allows ([`Stepper::set_fused`]).
+    fused: bool,
+    /// The fused compositions and RK4: `a` holds zeros (the last pass cleared it).
+    zeroed: bool,
     // RK4 scratch: stage state and accumulated increments.
     k: Option<Box<Rk4Scratch>>,
 }
@@ -187,7 +210,23 @@ impl Stepper {
         let k = (method == Method::Rk4)
             .then(|| Box::new(Rk4Scratch { stage: State::with_dim(dim), dq: vec![0.0; dim], dv: vec![0.0; dim] }));
         let fast = if matches!(method, Method::Respa { .. }) { vec![0.0; dim] } else { Vec::new() };
-        Self { method, a: vec![0.0; dim], fast, cached: false, k }
+        Self { method, a: vec![0.0; dim], fast, cached: false, fused: true, zeroed: false, k }
+    }
+
+    /// Whether to fuse the passes over memory (default `true`): with a [`Dynamics`] that
+    /// reports [`Dynamics::inverse_masses`], velocity Verlet, the compositions and RK4 zero
+    /// the force buffer inside their last pass and scale forces by the inverse masses inside
+    /// the next, instead of separate zeroing and scaling passes. The results are the same
+    /// bits either way (tested); `false` runs the separate passes, for benchmarks.
+    pub fn set_fused(&mut self, fused: bool) {
+        self.fused = fused;
+        self.cached = false;
+        self.zeroed = false;
+    }
+
+    /// Whether the passes are fused (see [`Stepper::set_fused`]).
+    pub fn fused(&self) -> bool {
+        self.fused
     }
 
     /// The method.
@@ -203,12 +242,88 @@ impl Stepper {
     /// One step of length `dt`. On error the state is left mid-step (the caller stops).
     pub fn step<D: Dynamics + ?Sized>(&mut self, dynamics: &mut D, s: &mut State, dt: f64) -> Result<(), Fault> {
         assert_eq!(s.dim(), self.a.len(), "stepper built for another dimension");
+        let fused = self.fused && dynamics.inverse_masses().is_some_and(|w| w.len() == s.dim());
         match self.method {
+            Method::VelocityVerlet if fused => self.step_verlet_fused(dynamics, s, dt),
             Method::VelocityVerlet => self.step_verlet(dynamics, s, dt),
+            Method::Rk4 if fused => self.step_rk4_fused(dynamics, s, dt),
             Method::Rk4 => self.step_rk4(dynamics, s, dt),
+            Method::ForestRuth | Method::Pefrl if fused => self.step_composition_fused(dynamics, s, dt),
             Method::ForestRuth | Method::Pefrl => self.step_composition(dynamics, s, dt),
             Method::Respa { inner } => self.step_respa(dynamics, s, dt, inner.max(1)),
         }
+    }
+
+    /// [`Stepper::step_verlet`] with the zeroing folded into the drift and the scaling by the
+    /// inverse masses into the closing kick: two light passes instead of four, same bits.
+    fn step_verlet_fused<D: Dynamics + ?Sized>(&mut self, d: &mut D, s: &mut State, h: f64) -> Result<(), Fault> {
+        if !self.cached {
+            d.accelerations(s.t, s, &mut self.a)?;
+        }
+        self.cached = false;
+        let hh = 0.5 * h;
+        passes::kick_drift_zero(&mut s.q, &mut s.v, &mut self.a, hh, h);
+        s.t += h;
+        self.zeroed = true;
+        forces_into(&mut self.a, &mut self.zeroed, d, s.t, s)?;
+        let w = d.inverse_masses().expect("fused only with inverse masses");
+        passes::scale_kick(&mut s.v, &mut self.a, w, hh);
+        self.cached = true;
+        Ok(())
+    }
+
+    /// [`Stepper::step_composition`] with each stage's scaling by the inverse masses and the
+    /// next stage's zeroing folded into its kick–drift pass: one light pass a stage, same bits.
+    fn step_composition_fused<D: Dynamics + ?Sized>(&mut self, d: &mut D, s: &mut State, h: f64) -> Result<(), Fault> {
+        let (stages, last) = self.method.composition();
+        let t0 = s.t;
+        let mut c_sum = 0.0;
+        axpy(&mut s.q, &s.v, stages[0].0 * h);
+        for (k, &(c, kick)) in stages.iter().enumerate() {
+            c_sum += c;
+            s.t = t0 + c_sum * h;
+            forces_into(&mut self.a, &mut self.zeroed, d, s.t, s)?;
+            let w = d.inverse_masses().expect("fused only with inverse masses");
+            let next = stages.get(k + 1).map_or(last, |st| st.0) * h;
+            let kh = kick * h;
+            passes::scaled_kick_drift_zero(&mut s.q, &mut s.v, &mut self.a, w, kh, next);
+            self.zeroed = true;
+        }
+        s.t = t0 + h;
+        Ok(())
+    }
+
+    /// [`Stepper::step_rk4`] with each stage's scaling, accumulation, next stage state and
+    /// zeroing in one pass: same bits.
+    fn step_rk4_fused<D: Dynamics + ?Sized>(&mut self, d: &mut D, s: &mut State, h: f64) -> Result<(), Fault> {
+        let t0 = s.t;
+        let k = self.k.as_mut().expect("RK4 scratch");
+        let (a, zeroed) = (&mut self.a, &mut self.zeroed);
+        forces_into(a, zeroed, d, t0, s)?;
+        // Stage 1: k1 = (v0, a0); the stage-2 state is y0 + h/2 k1.
+        {
+            let w = d.inverse_masses().expect("fused only with inverse masses");
+            let st = &mut k.stage;
+            passes::rk4_first(&s.q, &s.v, a, w, &mut k.dq, &mut k.dv, &mut st.q, &mut st.v, 0.5 * h);
+            *zeroed = true;
+        }
+        // Stages 2–4 at c = 1/2, 1/2, 1 with weights 2, 2, 1; the next stage at c = 1/2, 1, none.
+        let h6 = h / 6.0;
+        for (c, wt, next) in [(0.5, 2.0, Some(0.5)), (0.5, 2.0, Some(1.0)), (1.0, 1.0, None)] {
+            k.stage.t = t0 + c * h;
+            forces_into(a, zeroed, d, k.stage.t, &k.stage)?;
+            let w = d.inverse_masses().expect("fused only with inverse masses");
+            let st = &mut k.stage;
+            match next {
+                Some(cn) => {
+                    passes::rk4_middle(&s.q, &s.v, a, w, &mut k.dq, &mut k.dv, &mut st.q, &mut st.v, wt, cn * h)
+                }
+                None => passes::rk4_last(&mut s.q, &mut s.v, a, w, &mut k.dq, &mut k.dv, &st.v, wt, h6),
+            }
+            *zeroed = true;
+        }
+        s.t = t0 + h;
+        Ok(())
     }
 
     /// Impulse r-RESPA: slow half kick, `k` velocity Verlet substeps of h/k with the fast
@@ -310,6 +425,22 @@ impl Stepper {
         s.t = t0 + h;
         Ok(())
     }
+}
+
+/// Forces at `s` into `a`, which is zeroed first unless the last fused pass left it so
+/// (`zeroed`); `zeroed` is false afterwards (the buffer holds forces, or garbage on error).
+fn forces_into<D: Dynamics + ?Sized>(
+    a: &mut [f64],
+    zeroed: &mut bool,
+    d: &mut D,
+    t: f64,
+    s: &State,
+) -> Result<(), Fault> {
+    if !*zeroed {
+        a.fill(0.0);
+    }
+    *zeroed = false;
+    d.add_forces(t, s, a)
 }
 
 /// y += h x.
