@@ -225,8 +225,9 @@ mod tests {
                     crate::integrate::Method::VelocityVerlet,
                     1e-2,
                 )),
-            },
-            result: Ok(BTreeMap::from([("e".into(), e)])),
+            }
+            .into(),
+            result: Ok(BTreeMap::from([("e".into(), e)]).into()),
             arrays: Default::default(),
             wall_s: 0.0,
             cached: false,

@@ -205,17 +205,17 @@ impl Cache {
     pub fn run(&self, id: &str, cfg: &RunConfig, spec: RunSpec) -> RunResult {
         if let Some(rec) = self.lookup(id, cfg, &spec) {
             let result = match (rec.observables, rec.error) {
-                (Some(o), None) => Ok(o),
+                (Some(o), None) => Ok(Arc::new(o)),
                 (_, Some(e)) => Err(e),
                 (None, None) => Err("cached run holds neither observables nor an error".into()),
             };
-            return RunResult { spec, result, arrays: rec.arrays, wall_s: rec.wall_s, cached: true };
+            return RunResult { spec: Arc::new(spec), result, arrays: Arc::new(rec.arrays), wall_s: rec.wall_s, cached: true };
         }
         if self.read_only {
             return RunResult {
-                spec,
+                spec: Arc::new(spec),
                 result: Err(NOT_CACHED.into()),
-                arrays: Arrays::new(),
+                arrays: Arc::default(),
                 wall_s: 0.0,
                 cached: false,
             };
@@ -245,7 +245,7 @@ impl Cache {
                 let _ = writeln!(std::io::stderr(), "warning: result not cached: {e}");
             }
         }
-        RunResult { spec, result, arrays, wall_s, cached: false }
+        RunResult { spec: Arc::new(spec), result: result.map(Arc::new), arrays: Arc::new(arrays), wall_s, cached: false }
     }
 
     /// As [`Cache::run`], for a pooled case (`ns` = `pool/<name>`): within this process each
@@ -253,7 +253,7 @@ impl Cache {
     /// a case asking while it is being computed waits for it. So two cases of one pool
     /// running at the same time (the test binary's threads) share the work.
     pub fn run_shared(&self, ns: &str, cfg: &RunConfig, spec: RunSpec) -> RunResult {
-        type Slot = Arc<OnceLock<(Result<Observables, String>, Arrays, f64, bool)>>;
+        type Slot = Arc<OnceLock<(Result<Arc<Observables>, String>, Arc<Arrays>, f64, bool)>>;
         static MEMO: OnceLock<Mutex<HashMap<String, Slot>>> = OnceLock::new();
         let key = format!(
             "{}:{}",
@@ -274,7 +274,7 @@ impl Cache {
             .clone();
         // A case handed a run another case computed sees it as cached (with its cost, as a
         // run loaded from disk does).
-        RunResult { spec, result, arrays, wall_s, cached: cached || !first }
+        RunResult { spec: Arc::new(spec), result, arrays, wall_s, cached: cached || !first }
     }
 
     fn case_path(&self, id: &str, fidelity: Fidelity) -> Option<PathBuf> {

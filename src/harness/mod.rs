@@ -42,6 +42,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
+use std::sync::Arc;
 
 /// A hash of the simulator's source (everything under `src/` that can change a run), set
 /// by `build.rs`; part of every cache key.
@@ -231,13 +232,14 @@ impl RunSpec {
 /// A run's result as the reduction sees it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {
-    /// The run.
-    pub spec: RunSpec,
-    /// Its observables, or why it failed (a blow-up is an answer, not a number).
-    pub result: Result<Observables, String>,
-    /// Its arrays (empty when it failed or the job records none).
+    /// The run (shared: reductions that select runs clone them without copying scenes).
+    pub spec: Arc<RunSpec>,
+    /// Its observables, or why it failed (a blow-up is an answer, not a number). Shared, so
+    /// that the bootstrap's replicates move runs without copying them.
+    pub result: Result<Arc<Observables>, String>,
+    /// Its arrays (empty when it failed or the job records none), shared likewise.
     #[serde(default)]
-    pub arrays: Arrays,
+    pub arrays: Arc<Arrays>,
     /// Wall time of the run itself (one thread), s; 0 for nothing measured.
     pub wall_s: f64,
     /// Whether it came from the cache.
