@@ -884,6 +884,9 @@ def cli():
         ("modes.lmax_huge", ["modes", "--nu", "0.3", "--nmax", "3", "--lmax", "100000"], 1, ["--lmax"], "an absurd --lmax is rejected"),
         ("bench.steps_zero", ["bench", "--steps", "0"], 1, ["--steps"], "bench --steps 0 is rejected"),
         ("bench.repeats_zero", ["bench", "--repeats", "0"], 1, ["--repeats"], "bench --repeats 0 is rejected"),
+        ("bench.ensemble_one", ["bench", "--ensemble", "1"], 1, ["--ensemble"], "an ensemble of one impact has no parallel efficiency (checked before timing anything)"),
+        ("bench.c_kernel_missing", ["bench", "--c-kernel", "{tmp}/none", "--c-net", "{tmp}/none.net"], 1, ["--c-kernel"], "a C kernel that is not a file is rejected before timing anything"),
+        ("bench.c_kernel_without_net", ["bench", "--c-kernel", "/bin/true"], 2, ["--c-net"], "the C kernel needs its network file"),
         # scene command: files, outputs, impactor.
         ("scene.missing_file", ["scene", "{dir}/scenes/does_not_exist.json"], 1, ["does_not_exist.json"], "a missing scene file is an error naming its path"),
         ("scene.directory", ["scene", "{dir}/scenes"], 1, ["bad_inputs/scenes"], "a directory given as the scene file is an error naming its path"),
