@@ -581,7 +581,13 @@ mod tests {
                     .into_iter()
                     .map(|(k, x)| (k.to_string(), x))
                     .collect();
-                RunResult { spec: spec.into(), result: Ok(obs.into()), arrays: Default::default(), wall_s: 0.0, cached: false }
+                RunResult {
+                    spec: spec.into(),
+                    result: Ok(obs.into()),
+                    arrays: Default::default(),
+                    wall_s: 0.0,
+                    cached: false,
+                }
             })
             .collect();
         let out = Case.reduce(&cfg, &runs).unwrap();

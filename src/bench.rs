@@ -92,16 +92,17 @@ pub struct CKernel {
     pub ratio_to_ours: f64,
 }
 
-/// Parallel efficiency of independent impacts: T(1 thread) / (2 × T(2 threads)).
+/// Parallel efficiency of independent impacts: T(1 thread) / (2 × T(2 threads)), each the
+/// fastest of its repeats.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Ensemble {
     /// What ran.
     pub scene: String,
     /// Impacts in the ensemble.
     pub runs: usize,
-    /// Median wall time on one thread, s.
+    /// Fastest wall time on one thread, s.
     pub t1_s: f64,
-    /// Median wall time on two threads, s.
+    /// Fastest wall time on two threads, s.
     pub t2_s: f64,
     /// t1 / (2 t2).
     pub efficiency: f64,
@@ -387,7 +388,7 @@ pub fn c_kernel(binary: &std::path::Path, net: &std::path::Path, repeats: usize)
 
 /// Parallel efficiency of `runs` independent Ch. 4 impacts (400-point disk on a 400-point
 /// wall, γ = 30°, seeds 1 … runs, Forest–Ruth, the harness's `run_impacts`) on a pool of one
-/// thread and one of two; medians of `repeats`, alternating.
+/// thread and one of two; the fastest of `repeats` each, alternating.
 pub fn ensemble_efficiency(runs: usize, repeats: usize) -> Result<Ensemble, String> {
     let specs: Vec<_> =
         (1..=runs as u64).map(|seed| presets::oblique_ch4(30f64.to_radians(), 0.1, 400, 400, 0.03, seed)).collect();
@@ -405,7 +406,10 @@ pub fn ensemble_efficiency(runs: usize, repeats: usize) -> Result<Ensemble, Stri
         t1.push(time(1)?);
         t2.push(time(2)?);
     }
-    let (t1, t2) = (median(t1), median(t2));
+    // The fastest of the repeats: on a shared host, interference from other tenants only adds
+    // time (to the two-thread runs most, which need both cores at once).
+    let fastest = |v: Vec<f64>| v.into_iter().fold(f64::INFINITY, f64::min);
+    let (t1, t2) = (fastest(t1), fastest(t2));
     Ok(Ensemble {
         scene: "oblique_ch4 400 + 400 points, γ = 30°, forest_ruth".into(),
         runs,

@@ -1086,7 +1086,7 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
             if let Some(n) = ensemble {
                 r.ensemble = Some(
-                    restitution::bench::ensemble_efficiency(n, repeats.min(3))
+                    restitution::bench::ensemble_efficiency(n, repeats.min(5))
                         .map_err(|e| ParamError::new("--ensemble", e))?,
                 );
             }

@@ -209,7 +209,13 @@ impl Cache {
                 (_, Some(e)) => Err(e),
                 (None, None) => Err("cached run holds neither observables nor an error".into()),
             };
-            return RunResult { spec: Arc::new(spec), result, arrays: Arc::new(rec.arrays), wall_s: rec.wall_s, cached: true };
+            return RunResult {
+                spec: Arc::new(spec),
+                result,
+                arrays: Arc::new(rec.arrays),
+                wall_s: rec.wall_s,
+                cached: true,
+            };
         }
         if self.read_only {
             return RunResult {
@@ -245,7 +251,13 @@ impl Cache {
                 let _ = writeln!(std::io::stderr(), "warning: result not cached: {e}");
             }
         }
-        RunResult { spec: Arc::new(spec), result: result.map(Arc::new), arrays: Arc::new(arrays), wall_s, cached: false }
+        RunResult {
+            spec: Arc::new(spec),
+            result: result.map(Arc::new),
+            arrays: Arc::new(arrays),
+            wall_s,
+            cached: false,
+        }
     }
 
     /// As [`Cache::run`], for a pooled case (`ns` = `pool/<name>`): within this process each

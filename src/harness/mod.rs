@@ -41,8 +41,8 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use std::time::Instant;
 use std::sync::Arc;
+use std::time::Instant;
 
 /// A hash of the simulator's source (everything under `src/` that can change a run), set
 /// by `build.rs`; part of every cache key.
