@@ -170,10 +170,18 @@ impl Reproduction for Case {
         {
             out.values.insert("dt_sensitivity".into(), ((a - b) / b).abs());
         }
-        // Lattice sizes against the caption (built, not run: milliseconds even at R = 80).
-        for r in [40.0, 60.0, 70.0, 80.0] {
-            let lat = crate::lattice::triangular_disk(r, 1.0 / r, PI / 72.0).map_err(|e| fail(e.to_string()))?;
-            out.values.insert(format!("points_R{r}"), lat.points.len() as f64);
+        // Lattice sizes against the caption (built, not run), once per process: the bootstrap
+        // reduces the same runs 200 times and the sizes depend on nothing the runs hold.
+        static SIZES: std::sync::OnceLock<Result<Vec<(f64, usize)>, String>> = std::sync::OnceLock::new();
+        let sizes = SIZES.get_or_init(|| {
+            [40.0, 60.0, 70.0, 80.0]
+                .into_iter()
+                .map(|r| crate::lattice::triangular_disk(r, 1.0 / r, PI / 72.0).map(|l| (r, l.points.len())))
+                .collect::<Result<_, _>>()
+                .map_err(|e| e.to_string())
+        });
+        for &(r, n) in sizes.as_ref().map_err(|e| fail(e.clone()))? {
+            out.values.insert(format!("points_R{r}"), n as f64);
         }
         let failed = runs.iter().filter(|r| r.result.is_err()).count();
         if failed > 0 {
