@@ -216,6 +216,10 @@ fn single(name: &str, quantity: &str, x: f64, y: f64) -> Series {
     Series { name: name.into(), quantity: quantity.into(), points: Point::reduce(x, &[y]).into_iter().collect() }
 }
 
+/// Every series the reduction reads by name (the literal main series, the present reading and
+/// the Ch. 4.4 variants).
+const SERIES: [&str; 10] = [MAIN, PRESENT, "smooth", "tri0", "tri30", "d0215", "n400", "n6400", "sq01", "sq03"];
+
 impl Reproduction for Case {
     fn id(&self) -> &'static str {
         "fig4_06"
@@ -259,7 +263,8 @@ impl Reproduction for Case {
     }
     fn reduce(&self, _cfg: &RunConfig, runs: &[RunResult]) -> Result<Outcome, HarnessError> {
         let fail = |reason: String| HarnessError::Reduce { id: self.id().into(), reason };
-        let mut out = main_values(runs, MAIN).map_err(fail)?;
+        let by = ch4::BySeries::new(runs, &SERIES);
+        let mut out = main_values(by.get(MAIN), MAIN).map_err(fail)?;
         out.plot = PlotSpec {
             x_label: "cot γ".into(),
             y_label: "tangential restitution β".into(),
@@ -279,10 +284,10 @@ impl Reproduction for Case {
         };
         // The present reading, a named variant, and the baseline of the Ch. 4.4 variants below
         // (they are built on it: `shared::ch4::PRESENT`).
-        let present = main_values(runs, PRESENT).map_err(fail)?;
+        let present = main_values(by.get(PRESENT), PRESENT).map_err(fail)?;
         let (e, k) = (present.values["e_used"], present.values["inertia_factor"]);
         super::shared::merge_variant(&mut out, present, super::shared::PRESENT_NAME);
-        let beta = |prefix: &str, name: &str| ch4::series(runs, prefix, "beta", name, "β");
+        let beta = |prefix: &str, name: &str| ch4::series(by.get(prefix), prefix, "beta", name, "β");
         let base = beta(PRESENT, "beta (present)");
         // μ0 from the sliding-branch slope (Ch. 4.4) at δ = 2.15e-2 R, against the present
         // reading's at δ = 0.03 R (same e and k).
@@ -358,7 +363,7 @@ impl Reproduction for Case {
         // The 6400-point series over the whole angle grid: Walton's fit and the sliding-branch
         // slope, as for the main series (values and a note; no entry: the text has none).
         if large.points.iter().any(|p| p.x < 1.0) {
-            match ch4::walton_fit(runs, "n6400", &large) {
+            match ch4::walton_fit(by.get("n6400"), "n6400", &large) {
                 Ok(w) => {
                     out.values.insert("e_used_n6400".into(), w.e);
                     if let Ok(f) = &w.fit {
@@ -399,7 +404,7 @@ impl Reproduction for Case {
             ("n400", &small),
             ("n6400", &large),
         ] {
-            out.notes.push(format!("{p}: {}", beta_note(s, runs, p)));
+            out.notes.push(format!("{p}: {}", beta_note(s, by.get(p), p)));
         }
         let failed = ch4::failures(runs);
         if !failed.is_empty() {
@@ -413,7 +418,7 @@ impl Reproduction for Case {
         // β0 as the plateau mean (pooled samples at cot γ = 2, 3.33, 5) for the square disks
         // (the main series' is `beta_plateau`, in `main_values`).
         for (prefix, name) in [("sq01", "beta0_square_nu0_1"), ("sq03", "beta0_square_nu0_3")] {
-            if let Some(p) = plateau(runs, prefix) {
+            if let Some(p) = plateau(by.get(prefix), prefix) {
                 out.values.insert(name.into(), p.mean);
                 out.values.insert(format!("{name}_se"), p.se.unwrap_or(f64::NAN));
                 out.notes.push(format!(

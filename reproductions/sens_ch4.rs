@@ -262,8 +262,12 @@ impl Reproduction for Case {
             },
             ..Default::default()
         };
+        // Each cell's runs, selected once (in run order): the bootstrap reduces 200 replicates,
+        // and every quantity below filters one cell's runs.
+        let names: Vec<&str> = cells.iter().map(|c| c.name.as_str()).collect();
+        let by = ch4::BySeries::new(runs, &names);
         let own: BTreeMap<&str, Quantities> =
-            cells.iter().map(|c| (c.name.as_str(), quantities(runs, &c.name))).collect();
+            cells.iter().map(|c| (c.name.as_str(), quantities(by.get(&c.name), &c.name))).collect();
         let lit = own.get("lit").ok_or_else(|| fail("no literal cell".into()))?;
         for (q, _) in TEXT {
             if let Some(v) = lit.get(q) {
@@ -277,7 +281,9 @@ impl Reproduction for Case {
         // Paired effects: Δ = cell − lit on the pairs completed in both.
         let mut delta: BTreeMap<&str, Quantities> = BTreeMap::new();
         for c in cells.iter().filter(|c| c.name != "lit") {
-            let both = paired(runs, &c.name, c.base);
+            let pair: Vec<RunResult> =
+                runs.iter().filter(|r| ch4::is(r, &c.name) || ch4::is(r, c.base)).cloned().collect();
+            let both = paired(&pair, &c.name, c.base);
             let (a, b) = (quantities(&both, &c.name), quantities(&both, c.base));
             let d = |x: Option<f64>, y: Option<f64>| Some(x? - y?);
             delta.insert(
@@ -340,7 +346,7 @@ impl Reproduction for Case {
         // Series, failures and energy errors per cell.
         let mut failed_total = 0;
         for c in &cells {
-            let mine: Vec<&RunResult> = runs.iter().filter(|r| ch4::is(r, &c.name)).collect();
+            let mine: Vec<&RunResult> = by.get(&c.name).iter().collect();
             let (failed, de) = factorial::tally(&mine);
             failed_total += failed;
             out.values.insert(format!("failed_{}", c.name), failed as f64);
@@ -359,11 +365,11 @@ impl Reproduction for Case {
                 f(q.mu0_slope),
                 mine.len()
             ));
-            out.series.push(ch4::series(runs, &c.name, "beta", &c.name, "β"));
+            out.series.push(ch4::series(by.get(&c.name), &c.name, "beta", &c.name, "β"));
         }
         // Second contacts of the continued cells: how often, and how large against the first.
         for c in cells.iter().filter(|c| c.continued) {
-            let done: Vec<&RunResult> = runs.iter().filter(|r| ch4::is(r, &c.name) && r.result.is_ok()).collect();
+            let done: Vec<&RunResult> = by.get(&c.name).iter().filter(|r| r.result.is_ok()).collect();
             if done.is_empty() {
                 continue;
             }
@@ -403,7 +409,7 @@ impl Reproduction for Case {
         // Between-lattice spread of the literal reading (its fixed lattices).
         let per_lattice = |obs: &str, far: bool| -> Vec<(u64, Vec<f64>)> {
             let mut m: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
-            for r in runs.iter().filter(|r| ch4::is(r, "lit")) {
+            for r in by.get("lit") {
                 let cot = r.spec.coord("cot");
                 let inside =
                     if far { cot >= ch4::E_RANGE.0 - 1e-9 } else { (ch4::E_RANGE.0..=ch4::E_RANGE.1).contains(&cot) };

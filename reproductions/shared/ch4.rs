@@ -258,6 +258,34 @@ pub fn only(runs: &[RunResult], prefix: &str) -> Vec<RunResult> {
     runs.iter().filter(|r| is(r, prefix)).cloned().collect()
 }
 
+/// The runs of each of a set of series, selected in one pass over the runs (run order kept
+/// within a series): a reduction that filters several series many times (once per bootstrap
+/// replicate, 200 of them) filters each series' runs instead of all of them.
+pub struct BySeries {
+    map: BTreeMap<String, Vec<RunResult>>,
+}
+
+impl BySeries {
+    /// The runs of each series in `prefixes` among `runs` ([`is`]).
+    pub fn new(runs: &[RunResult], prefixes: &[&str]) -> Self {
+        let mut map: BTreeMap<String, Vec<RunResult>> = prefixes.iter().map(|p| (p.to_string(), vec![])).collect();
+        for r in runs {
+            for p in prefixes {
+                if is(r, p) {
+                    map.get_mut(*p).expect("listed").push(r.clone());
+                }
+            }
+        }
+        Self { map }
+    }
+
+    /// The runs of series `prefix`; panics if it was not listed (a programming error: an
+    /// unlisted series would silently have no runs).
+    pub fn get(&self, prefix: &str) -> &[RunResult] {
+        self.map.get(prefix).unwrap_or_else(|| panic!("series `{prefix}` was not selected")).as_slice()
+    }
+}
+
 /// Whether a run belongs to the series `prefix` (`rough` matches `rough_t…`, not `rough2_…`).
 pub fn is(r: &RunResult, prefix: &str) -> bool {
     r.spec.label.strip_prefix(prefix).is_some_and(|rest| rest.starts_with("_t"))
