@@ -162,43 +162,17 @@ pub fn floor_ns_per_spring(kernel: Kernel, springs: usize, passes: u64, repeats:
 /// `rounds` rounds of 8 independent packed sqrt → div chains; returns a sum so nothing is
 /// optimised away.
 fn sqrt_div_chains(kernel: Kernel, rounds: usize) -> f64 {
+    let x0 = std::hint::black_box(1.25f64);
     #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::*;
-        let x0 = std::hint::black_box(1.25f64);
-        match kernel {
-            // SAFETY: `Kernel::resolve` gives Avx only where the CPU runs AVX.
-            Kernel::Avx => unsafe { chains_avx(x0, rounds) },
-            Kernel::Sse2 => {
-                // SAFETY: SSE2 is part of the x86-64 baseline.
-                unsafe {
-                    let one = _mm_set1_pd(1.0);
-                    let dx = _mm_set1_pd(1e-9);
-                    let mut x = [_mm_set1_pd(x0); 8];
-                    let mut acc = [_mm_setzero_pd(); 8];
-                    for (k, xk) in x.iter_mut().enumerate() {
-                        *xk = _mm_add_pd(*xk, _mm_set1_pd(k as f64));
-                    }
-                    for _ in 0..rounds {
-                        for k in 0..8 {
-                            acc[k] = _mm_add_pd(acc[k], _mm_div_pd(one, _mm_sqrt_pd(x[k])));
-                            x[k] = _mm_add_pd(x[k], dx);
-                        }
-                    }
-                    let mut s = [0.0; 2];
-                    let tot = acc.iter().fold(_mm_setzero_pd(), |a, &b| _mm_add_pd(a, b));
-                    _mm_storeu_pd(s.as_mut_ptr(), tot);
-                    s[0] + s[1]
-                }
-            }
-            _ => scalar_chains(x0, rounds),
-        }
+    match kernel {
+        // SAFETY: `Kernel::resolve` gives Avx only where the CPU runs AVX.
+        Kernel::Avx => return unsafe { chains_avx(x0, rounds) },
+        // SAFETY: SSE2 is part of the x86-64 baseline.
+        Kernel::Sse2 => return unsafe { chains_sse2(x0, rounds) },
+        _ => {}
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        let _ = kernel;
-        scalar_chains(std::hint::black_box(1.25), rounds)
-    }
+    let _ = kernel;
+    scalar_chains(x0, rounds)
 }
 
 fn scalar_chains(x0: f64, rounds: usize) -> f64 {
@@ -213,31 +187,47 @@ fn scalar_chains(x0: f64, rounds: usize) -> f64 {
     acc.iter().sum()
 }
 
-/// # Safety
-/// The CPU must support AVX.
+/// Defines `unsafe fn $name(x0, rounds) -> f64`: [`scalar_chains`] on packed registers of
+/// `$lanes` lanes, from one set of intrinsics.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-unsafe fn chains_avx(x0: f64, rounds: usize) -> f64 {
-    use std::arch::x86_64::*;
-    let one = _mm256_set1_pd(1.0);
-    let dx = _mm256_set1_pd(1e-9);
-    let mut x = [_mm256_set1_pd(x0); 8];
-    let mut acc = [_mm256_setzero_pd(); 8];
-    for (k, xk) in x.iter_mut().enumerate() {
-        *xk = _mm256_add_pd(*xk, _mm256_set1_pd(k as f64));
-    }
-    for _ in 0..rounds {
-        for k in 0..8 {
-            acc[k] = _mm256_add_pd(acc[k], _mm256_div_pd(one, _mm256_sqrt_pd(x[k])));
-            x[k] = _mm256_add_pd(x[k], dx);
+macro_rules! packed_chains {
+    ($name:ident, $feature:literal, $lanes:literal, $set1:ident, $zero:ident, $add:ident, $div:ident, $sqrt:ident, $store:ident) => {
+        /// # Safety
+        /// The CPU must support the target feature named in the attribute.
+        #[target_feature(enable = $feature)]
+        unsafe fn $name(x0: f64, rounds: usize) -> f64 {
+            use std::arch::x86_64::*;
+            let (one, dx) = ($set1(1.0), $set1(1e-9));
+            let mut x: [_; 8] = std::array::from_fn(|k| $set1(x0 + k as f64));
+            let mut acc = [$zero(); 8];
+            for _ in 0..rounds {
+                for k in 0..8 {
+                    acc[k] = $add(acc[k], $div(one, $sqrt(x[k])));
+                    x[k] = $add(x[k], dx);
+                }
+            }
+            let mut s = [0.0; $lanes];
+            let tot = acc.iter().fold($zero(), |a, &b| $add(a, b));
+            // SAFETY: `s` holds one register's lanes.
+            unsafe { $store(s.as_mut_ptr(), tot) };
+            s.iter().sum()
         }
-    }
-    let mut s = [0.0; 4];
-    let tot = acc.iter().fold(_mm256_setzero_pd(), |a, &b| _mm256_add_pd(a, b));
-    // SAFETY: `s` holds four values.
-    unsafe { _mm256_storeu_pd(s.as_mut_ptr(), tot) };
-    s.iter().sum()
+    };
 }
+#[cfg(target_arch = "x86_64")]
+packed_chains!(chains_sse2, "sse2", 2, _mm_set1_pd, _mm_setzero_pd, _mm_add_pd, _mm_div_pd, _mm_sqrt_pd, _mm_storeu_pd);
+#[cfg(target_arch = "x86_64")]
+packed_chains!(
+    chains_avx,
+    "avx",
+    4,
+    _mm256_set1_pd,
+    _mm256_setzero_pd,
+    _mm256_add_pd,
+    _mm256_div_pd,
+    _mm256_sqrt_pd,
+    _mm256_storeu_pd
+);
 
 /// The spring pass alone, `steps` times, with `kernel`: ns per spring.
 fn time_springs(sim: &Sim, kernel: Kernel, f: &mut [f64], steps: u64) -> f64 {

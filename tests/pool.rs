@@ -77,12 +77,16 @@ fn reference(id: &str) -> ReferenceData {
     ReferenceData::parse(Path::new(&format!("{id}.json")), &text).expect("a valid reference")
 }
 
+/// An empty cache in a fresh temporary directory named after `what`, and the quick configuration.
+fn fresh(what: &str) -> (std::path::PathBuf, Cache, RunConfig) {
+    let dir = std::env::temp_dir().join(format!("restitution-{what}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    (dir.clone(), Cache::at(&dir), RunConfig::new(Fidelity::Quick))
+}
+
 #[test]
 fn two_cases_of_one_pool_compute_each_run_once_and_store_it_under_the_pool() {
-    let dir = std::env::temp_dir().join(format!("restitution-pool-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let cache = Cache::at(&dir);
-    let cfg = RunConfig::new(Fidelity::Quick);
+    let (dir, cache, cfg) = fresh("pool");
     let a = execute(&Pooled("fig9_01"), &reference("fig9_01"), &cfg, &cache, &|_| {}).unwrap();
     let b = execute(&Pooled("fig9_02"), &reference("fig9_02"), &cfg, &cache, &|_| {}).unwrap();
     assert_eq!(a.cached_runs, 0, "the first case computes");
@@ -110,10 +114,7 @@ fn two_cases_of_one_pool_compute_each_run_once_and_store_it_under_the_pool() {
 #[test]
 fn an_edited_stored_run_is_detected_and_computed_again() {
     use restitution::harness::store;
-    let dir = std::env::temp_dir().join(format!("restitution-edit-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let cache = Cache::at(&dir);
-    let cfg = RunConfig::new(Fidelity::Quick);
+    let (dir, cache, cfg) = fresh("edit");
     // Not pooled: the runs go to `<id>/quick.jsonl` and are looked up from the store.
     struct Own;
     impl Reproduction for Own {
