@@ -5,6 +5,7 @@
 //! [`all`] below, write `reference-data/figC_NN.json`, add `case!(figC_NN)` to
 //! `tests/reproductions.rs`. The guard test fails if any of the three is missing.
 
+pub mod ext3d_experiment;
 pub mod ext3d_modes;
 pub mod ext3d_normal;
 pub mod ext3d_oblique;
@@ -73,6 +74,7 @@ pub fn all() -> Vec<&'static dyn Reproduction> {
         &ext3d_modes::Case,
         &ext3d_normal::Case,
         &ext3d_oblique::Case,
+        &ext3d_experiment::Case,
         &sens_ch4::Case,
         &sens_ch5::Case,
         &size_ch4::Case,
