@@ -1,23 +1,39 @@
 //! The random sphere's lowest modes beside Lamb's, with the shell on or off, and the moduli
 //! of three random bars at the sphere's point density (the measurement behind
 //! `restitution lattice-modes --lattice random_sphere`, with the shell made a choice):
-//! `cargo run --release --example random_sphere_modes -- N N_BAR SHELL` (SHELL 1 or 0), e.g.
-//! `-- 1500 6000 1`. Dense eigensolve: N ≤ 4000.
+//! `cargo run --release --example random_sphere_modes -- N N_BAR SHELL [SLIVER]` (SHELL 1 or 0;
+//! SLIVER a cell quality q: bond the slivers of quality below q/100 in the bars and the ball,
+//! `lattice::bond_slivers`; 0 or absent: none), e.g. `-- 1500 6000 1 10`. Dense eigensolve:
+//! N ≤ 4000.
 
 use rand::SeedableRng;
 fn main() {
     let args: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
-    if args.len() != 3 || args[0] < 50 || args[1] < 50 || args[2] > 1 {
-        eprintln!("usage: random_sphere_modes N N_BAR SHELL   (N, N_BAR >= 50; SHELL 0 or 1), e.g. 1500 6000 1");
+    if !(3..=4).contains(&args.len())
+        || args[0] < 50
+        || args[1] < 50
+        || args[2] > 1
+        || args.get(3).is_some_and(|&q| q > 100)
+    {
+        eprintln!("usage: random_sphere_modes N N_BAR SHELL [SLIVER]   (N, N_BAR >= 50; SHELL 0 or 1; SLIVER 0..=100, in hundredths of the cell quality), e.g. 1500 6000 1 10");
         std::process::exit(2);
     }
+    let sliver = args.get(3).copied().unwrap_or(0);
+    let treat = |l: &mut restitution::lattice::Lattice<3>| {
+        (sliver > 0).then(|| restitution::lattice::bond_slivers(l, sliver as f64 / 100.0).unwrap())
+    };
     let (n, nbar) = (args[0], args[1]);
     let vpp = 4.0 / 3.0 * std::f64::consts::PI / n as f64; // volume per point, R = 1
     let w = (nbar as f64 * vpp / 3.0).cbrt();
     let (mut es, mut nus) = (vec![], vec![]);
     for seed in 0..3u64 {
         let mut rng = rand::rngs::StdRng::seed_from_u64(100 + seed);
-        let l = restitution::lattice::random_bar3(nbar, w, w, 3.0 * w, &mut rng).unwrap();
+        let mut l = restitution::lattice::random_bar3(nbar, w, w, 3.0 * w, &mut rng).unwrap();
+        let c = restitution::lattice::SliverCensus::of(&l);
+        println!("bar {seed}: slivers in {} out {} of {} cells", c.interior_below_0_1, c.boundary_below_0_1, c.cells);
+        if let Some(b) = treat(&mut l) {
+            println!("bar {seed}: {} slivers, {} bonds added to {}", b.slivers, b.added, l.bonds.len() - b.added);
+        }
         let m = restitution::statics::bar::stretched_bar(&l, 1.0, w * w, 2, &l.bottom, &l.top).unwrap();
         es.push(m.e);
         nus.push(m.nu);
@@ -29,8 +45,11 @@ fn main() {
     println!("bar: E {e:.4} ({es:?}) nu {nu:.4} ({nus:?}) c_s {cs:.5}");
     let mut rng = rand::rngs::StdRng::seed_from_u64(1);
     let opts = restitution::lattice::BallOptions { shell: args[2] == 1, drop_caps: true };
-    let ball = restitution::lattice::random_ball(n, 1.0, &opts, &mut rng).unwrap();
+    let mut ball = restitution::lattice::random_ball(n, 1.0, &opts, &mut rng).unwrap();
     let c = restitution::lattice::SliverCensus::of(&ball);
+    if let Some(b) = treat(&mut ball) {
+        println!("ball: {} slivers bonded with {} extra bonds", b.slivers, b.added);
+    }
     println!(
         "ball: {} points {} bonds, slivers in {} out {} of {} (min {:.4})",
         ball.points.len(),
@@ -52,6 +71,14 @@ fn main() {
     }
     for (k, w) in fm.omega.iter().enumerate() {
         let x = w / cs;
-        println!("{:>3} {:.4}  lamb {:.4} {}  rel {:+.3}", k + 1, x, flat[k].0, flat[k].1, x / flat[k].0 - 1.0);
+        println!(
+            "{:>3} {:.4}  lamb {:.4} {}  rel {:+.3}  ω {:.5}",
+            k + 1,
+            x,
+            flat[k].0,
+            flat[k].1,
+            x / flat[k].0 - 1.0,
+            w
+        );
     }
 }

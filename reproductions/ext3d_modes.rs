@@ -21,6 +21,21 @@
 //! 1–3 (the bars of 4n points each cost a static solve). The resample unit is the random
 //! sphere's `seed`.
 //!
+//! **Slivers** (measured 2026-12-25, `restitution lattice-modes --lattice random_sphere --n 800
+//! --count 10 --json [--sliver-bonds 0.1]` and `cargo run --release --example
+//! random_sphere_modes -- 1500 6000 1 [10]`). Delaunay leaves flat tetrahedra (cell quality
+//! 6√2 V/ℓ³ < 0.1, `lattice::SliverCensus`): 180 of the 1 500-point sphere's 7 690 cells (134
+//! inside, 46 on the surface; lowest 0.010), and 6.1–6.7 % of each 6 000-point bar's 33 300
+//! (half of them on its flat faces). Bonding them (`lattice::bond_slivers`: each sliver's
+//! corner to the apex across each shared face, 182 bonds in the sphere, 2 548–2 699 per bar)
+//! raises the bars' E by 22 % (18.98 → 23.18; ν 0.217 unchanged) but the sphere's 30 lowest
+//! frequencies by only 1.0–1.5 % (n = 800: E 15.60 → 19.21, the lowest ω by 1.6 %): the
+//! slivers soften the bars, whose faces carry most of them, and hardly the sphere, whose
+//! surface caps are dropped. No sliver-localised mode appears among the 30 lowest (they come
+//! in Lamb's multiplet order either way). With both treated, ω R/c_s falls by 8–9 %, so the
+//! slivers do not explain the third by which the random sphere lies below Lamb (entry
+//! `random_lowest_ratio`); the Delaunay bonds alone stay the default of every case.
+//!
 //! **Reference data:** `reference-data/ext3d_modes.json`.
 
 use crate::fit::linear;
@@ -95,7 +110,10 @@ impl Reproduction for Case {
             runs.push(RunSpec {
                 label: format!("random_n{}_s{seed}", p.random_n),
                 coords: BTreeMap::from([("n".into(), p.random_n as f64), ("seed".into(), seed as f64)]),
-                job: Job::LatticeModes { lattice: ModesLattice::RandomSphere { n: p.random_n, seed }, count: COUNT },
+                job: Job::LatticeModes {
+                    lattice: ModesLattice::RandomSphere { n: p.random_n, seed, sliver_bonds: None },
+                    count: COUNT,
+                },
             });
         }
         runs

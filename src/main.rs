@@ -167,6 +167,10 @@ enum Command {
         /// Seed of `random_sphere` (its bars use the next three).
         #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = whole::<u64>)]
         seed: u64,
+        /// `random_sphere`: bond its slivers (cells of quality 6√2 V/ℓ³ below this, in (0, 1];
+        /// 0.1 is the census's threshold) in the sphere and its bars (`lattice::bond_slivers`).
+        #[arg(long, allow_hyphen_values = true)]
+        sliver_bonds: Option<f64>,
         /// Radius in lattice spacings: R/a for `fcc_sphere` (default 3, in [1, 40]; dense
         /// eigensolve up to R/a ≈ 4, sparse up to 16: 68 569 points, ≈ 6 GB, ≈ 6 min), R/d0 for
         /// `triangular_disk` (default 10).
@@ -1077,9 +1081,17 @@ fn dispatch(cmd: Command) -> Res<()> {
             }
             emit(&o)?;
         }
-        Command::LatticeModes { lattice, radius, n, seed, count, json } => {
+        Command::LatticeModes { lattice, radius, n, seed, sliver_bonds, count, json } => {
             if n.is_some() && lattice != "random_sphere" {
                 return Err(ParamError::new("--n", "only random_sphere is sized by --n").into());
+            }
+            if sliver_bonds.is_some() && lattice != "random_sphere" {
+                return Err(ParamError::new("--sliver-bonds", "only random_sphere has Delaunay slivers").into());
+            }
+            if let Some(q) = sliver_bonds {
+                if !(q > 0.0 && q <= 1.0) {
+                    return Err(ParamError::new("--sliver-bonds", format!("a cell quality in (0, 1], got {q}")).into());
+                }
             }
             use restitution::statics::modes::{lattice_modes, ModesLattice};
             let which = match lattice.as_str() {
@@ -1089,7 +1101,7 @@ fn dispatch(cmd: Command) -> Res<()> {
                     if radius.is_some() {
                         return Err(ParamError::new("--radius", "random_sphere is sized by --n, not --radius").into());
                     }
-                    ModesLattice::RandomSphere { n: n.unwrap_or(800), seed }
+                    ModesLattice::RandomSphere { n: n.unwrap_or(800), seed, sliver_bonds }
                 }
                 other => {
                     return Err(ParamError::new(

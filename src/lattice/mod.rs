@@ -39,7 +39,7 @@ pub use random::{
     delaunay_lattice, random_band, random_disk, random_disk_with, random_rect, random_rect_hull, random_rect_with,
     DiskOptions, RectSurface, Sampling,
 };
-pub use random3::{cell_quality, random_ball, random_bar3, BallOptions, SliverCensus};
+pub use random3::{bond_slivers, cell_quality, random_ball, random_bar3, BallOptions, SliverBonds, SliverCensus};
 pub use roughness::{roughen, Roughness, RoughnessDraw, RoughnessMode};
 pub use slab3::{random_slab, roughen3, Roughened, Slab3};
 pub use square::square_rect;

@@ -368,6 +368,72 @@ pub fn cell_quality(points: &[[f64; 3]], t: [u32; 4]) -> f64 {
     std::f64::consts::SQRT_2 * volume6(points, t).abs() / (l * l * l)
 }
 
+/// What [`bond_slivers`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct SliverBonds {
+    /// Cells of quality below the threshold, inside the body or on its boundary.
+    pub slivers: usize,
+    /// Bonds added.
+    pub added: usize,
+}
+
+/// Stiffens the slivers of a built, unstressed tetrahedral lattice with extra bonds: for
+/// every cell of [`cell_quality`] below `below` (interior and boundary cells alike) and each
+/// of its faces shared with another cell, the corner opposite that face is bonded to the
+/// other cell's corner opposite it (the two apices on either side of the face), unless they
+/// are bonded already. A sliver's four corners are nearly coplanar, so its own six springs
+/// resist the out-of-plane motion of a corner only to second order; the added bond crosses
+/// the face to a corner off that plane and resists it to first order. The bonds are
+/// `BondClass::Nearest` (the same spring law as every other bond) at their built lengths, so
+/// the lattice stays unstressed; the cells are unchanged. Bonds stay sorted by (i, j).
+///
+/// # Errors
+/// [`LatticeError::Invalid`] for `below` outside (0, 1] (the quality's range).
+pub fn bond_slivers(lat: &mut Lattice<3>, below: f64) -> Result<SliverBonds, LatticeError> {
+    if !(below > 0.0 && below <= 1.0) {
+        return Err(LatticeError::Invalid {
+            name: "below",
+            value: below,
+            reason: "a cell quality threshold lies in (0, 1]",
+        });
+    }
+    let mut across: std::collections::HashMap<[u32; 3], Vec<(usize, u32)>> = std::collections::HashMap::new();
+    for (c, &t) in lat.cells.iter().enumerate() {
+        for (k, f) in super::mesh3::faces(t).into_iter().enumerate() {
+            let mut key = f;
+            key.sort_unstable();
+            across.entry(key).or_default().push((c, t[k]));
+        }
+    }
+    let bonded: std::collections::HashSet<(u32, u32)> = lat.bonds.iter().map(|b| (b.i, b.j)).collect();
+    let mut new = std::collections::BTreeSet::new();
+    let mut slivers = 0;
+    for (c, &t) in lat.cells.iter().enumerate() {
+        if cell_quality(&lat.points, t) >= below {
+            continue;
+        }
+        slivers += 1;
+        for (k, f) in super::mesh3::faces(t).into_iter().enumerate() {
+            let mut key = f;
+            key.sort_unstable();
+            for &(other, apex) in &across[&key] {
+                let pair = (t[k].min(apex), t[k].max(apex));
+                if other != c && apex != t[k] && !bonded.contains(&pair) {
+                    new.insert(pair);
+                }
+            }
+        }
+    }
+    let added = new.len();
+    for (i, j) in new {
+        let (p, q) = (lat.points[i as usize], lat.points[j as usize]);
+        let rest = (0..3).map(|d| (q[d] - p[d]) * (q[d] - p[d])).sum::<f64>().sqrt();
+        lat.bonds.push(Bond { i, j, rest, class: BondClass::Nearest });
+    }
+    lat.bonds.sort_by_key(|b| (b.i, b.j));
+    Ok(SliverBonds { slivers, added })
+}
+
 /// How many cells of a 3D lattice are slivers, inside the body and on its boundary.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct SliverCensus {
@@ -435,6 +501,27 @@ mod tests {
     fn ball(n: usize, seed: u64, options: BallOptions) -> Lattice<3> {
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         random_ball(n, 1.0, &options, &mut rng).unwrap()
+    }
+
+    #[test]
+    fn sliver_bonds_cross_the_slivers_faces_and_keep_the_ball_unstressed() {
+        let mut lat = ball(800, 3, BallOptions::default());
+        let before = lat.bonds.len();
+        let census = SliverCensus::of(&lat);
+        let r = bond_slivers(&mut lat, 0.1).unwrap();
+        assert_eq!(r.slivers, census.interior_below_0_1 + census.boundary_below_0_1);
+        assert!(r.slivers > 0 && r.added > 0 && r.added <= 4 * r.slivers, "{r:?}");
+        assert_eq!(lat.bonds.len(), before + r.added);
+        assert!(lat.bonds.windows(2).all(|w| (w[0].i, w[0].j) < (w[1].i, w[1].j)), "sorted, no duplicate");
+        for b in &lat.bonds {
+            let (p, q) = (lat.points[b.i as usize], lat.points[b.j as usize]);
+            let l = (0..3).map(|d| (q[d] - p[d]).powi(2)).sum::<f64>().sqrt();
+            assert!((l - b.rest).abs() < 1e-12, "unstressed");
+        }
+        lat.validate().unwrap();
+        // Idempotent: the added bonds are there the second time.
+        assert_eq!(bond_slivers(&mut lat, 0.1).unwrap().added, 0);
+        assert!(bond_slivers(&mut lat, 0.0).is_err() && bond_slivers(&mut lat, 1.5).is_err());
     }
 
     #[test]

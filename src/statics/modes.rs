@@ -306,6 +306,16 @@ pub fn eigenvalues_sequential(a: faer::MatRef<'_, f64>) -> Result<Vec<f64>, faer
 #[cfg(test)]
 mod tests {
     #[test]
+    fn the_random_sphere_without_sliver_bonds_serialises_as_before_the_option() {
+        let plain = ModesLattice::RandomSphere { n: 800, seed: 1, sliver_bonds: None };
+        assert_eq!(serde_json::to_string(&plain).unwrap(), r#"{"lattice":"random_sphere","n":800,"seed":1}"#);
+        let read: ModesLattice = serde_json::from_str(r#"{"lattice":"random_sphere","n":800,"seed":1}"#).unwrap();
+        assert_eq!(read, plain);
+        let bonded = ModesLattice::RandomSphere { n: 800, seed: 1, sliver_bonds: Some(0.1) };
+        assert!(serde_json::to_string(&bonded).unwrap().contains(r#""sliver_bonds":0.1"#));
+    }
+
+    #[test]
     fn sparse_path_matches_the_dense_one() {
         let a = 1.0 / 3.0;
         let lat = crate::lattice::fcc_sphere(3.0, a).unwrap();
@@ -394,6 +404,11 @@ pub enum ModesLattice {
         n: usize,
         /// Seed of the sphere (bars: the following seeds).
         seed: u64,
+        /// Bond the slivers of cell quality below this, in the sphere and in its bars
+        /// ([`crate::lattice::bond_slivers`]); `None` (the default, left out of the JSON):
+        /// the Delaunay bonds alone.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        sliver_bonds: Option<f64>,
     },
 }
 
@@ -502,7 +517,13 @@ pub fn lattice_modes(which: ModesLattice, count: usize) -> Result<ModesReport, P
                 crate::theory::rus::sphere_frequencies(cubic, 10)?.into_iter().map(|w| w / c.c_s_hill()).collect();
             Ok(report("fcc_sphere", 3, &lat, fm, nu, c.e_hill(), c.rho, c.c_s_hill(), c.zener, r_eff, "cubic_ritz", &w))
         }
-        ModesLattice::RandomSphere { n, seed } => {
+        ModesLattice::RandomSphere { n, seed, sliver_bonds } => {
+            let treat = |lat: &mut Lattice<3>| -> Result<(), ParamError> {
+                if let Some(q) = sliver_bonds {
+                    crate::lattice::bond_slivers(lat, q).map_err(|e| ParamError::new("sliver_bonds", e.to_string()))?;
+                }
+                Ok(())
+            };
             use rand::SeedableRng;
             if n.saturating_mul(3) > SPARSE_MAX_DOF {
                 return Err(ParamError::new(
@@ -512,8 +533,9 @@ pub fn lattice_modes(which: ModesLattice, count: usize) -> Result<ModesReport, P
             }
             let opts = crate::lattice::BallOptions::default();
             let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-            let lat = crate::lattice::random_ball(n, 1.0, &opts, &mut rng)
+            let mut lat = crate::lattice::random_ball(n, 1.0, &opts, &mut rng)
                 .map_err(|e| ParamError::new("n", e.to_string()))?;
+            treat(&mut lat)?;
             // Point density of the sphere: n over the ball's volume (R = 1).
             let volume_per_point = 4.0 * std::f64::consts::PI / 3.0 / n as f64;
             let n_bar = 4 * n;
@@ -521,8 +543,9 @@ pub fn lattice_modes(which: ModesLattice, count: usize) -> Result<ModesReport, P
             let mut bars = Vec::with_capacity(RANDOM_BARS);
             for b in 0..RANDOM_BARS as u64 {
                 let mut rng = rand::rngs::StdRng::seed_from_u64(seed.wrapping_add(1 + b));
-                let bar = crate::lattice::random_bar3(n_bar, w, w, 3.0 * w, &mut rng)
+                let mut bar = crate::lattice::random_bar3(n_bar, w, w, 3.0 * w, &mut rng)
                     .map_err(|e| ParamError::new("n", e.to_string()))?;
+                treat(&mut bar)?;
                 let m = super::bar::stretched_bar(&bar, 1.0, w * w, 2, &bar.bottom, &bar.top)
                     .map_err(|e| ParamError::new("lattice", format!("bar {b}: {e}")))?;
                 bars.push((m.e, m.nu));
