@@ -41,11 +41,15 @@
 //!   (pilot, 2026-12-25): δ ≈ 0.54 R in the softer slab, whose top triangles folded flat (two
 //!   facets coplanar with opposite normals) and both pilot runs stopped as a penetration;
 //! * the slab: `lattice::random_slab` at the sphere's density, its four vertical faces fixed and
-//!   its bottom free, [`SLAB_FULL`] = 8R × 6R × 4R. The depth is measured, not assumed: at
-//!   20.08°, seed 0, the pilot's e_t was 0.928, 0.523, 0.709, 0.706 for h = 2, 4, 6, 8 R (the
-//!   thin slab rings as a plate clamped at its sides; from 6 R the bottom's echo no longer moves
-//!   e_t), and the runs check h → 8R and w_z → 8R on one impact (entries
-//!   `depth_sensitivity_et`, `width_sensitivity_et`);
+//!   its bottom free, [`SLAB_FULL`] = 8R × 6R × 4R. The depth from a pilot at 20.08°, seed 0,
+//!   h = 2, 4, 6, 8 R (one impact each, another x_start): e = 0.638, 0.832, 0.819, 0.820 and the
+//!   slab's energy share 0.515, 0.278, 0.307, 0.305 — the 2R slab rings as a plate clamped at
+//!   its sides, from 4R on the bottom no longer moves them; 6R leaves a margin. Its e_t (0.928,
+//!   0.523, 0.709, 0.706) was read then as converging too, but the full runs show a
+//!   per-impact scatter of e_t of 0.16 (standard deviation over the samples at 20.08°), so one
+//!   impact per depth says nothing about e_t. The runs check h → 8R and w_z → 8R on one impact
+//!   (entries `depth_sensitivity_et`, `width_sensitivity_et`), which the same scatter
+//!   swamps (below);
 //! * roughness δ = 3·10⁻² R on both surfaces, Eq 1.15 against the nearest slab triangle,
 //!   a0 = 300/R, V0 = a0 m/2, linear springs, velocity Verlet at Δt = 2·10⁻³ R/c (quick:
 //!   4·10⁻³, which moved e_t by 2·10⁻⁴ on the quick scene at 39.3°).
@@ -63,7 +67,20 @@
 //! 49.55° × 2 samples, Δt = 4·10⁻³: ≈ 6 s an impact, a check of the pipeline (the depth is
 //! not converged at 2R). full: the 800-point sphere on the 8R × 6R × 4R slab (36 669 points),
 //! the eight angles × [`FULL_SAMPLES`] samples and three checks (Δt/2, h = 8R, w_z = 8R):
-//! ≈ 85 s an impact in the pilot, ≈ 3 900 s of CPU.
+//! 5 182 s of CPU (≈ 120 s an impact, 50–200 s).
+//!
+//! **Result (2026-12-25, `restitution run ext3d_experiment --full`: 43 impacts, 5 182 s of
+//! CPU, 4 failed).** Per-angle mean e_t, lattice against experiment: 9.63° 0.558 ± 0.162 vs
+//! 0.673; 20.08° 0.609 ± 0.073 vs 0.596; 30.22° 0.701 ± 0.083 vs 0.688; 39.30° 0.726 ± 0.053 vs
+//! 0.772; 49.55° 0.788 ± 0.049 vs 0.847; 59.84° 0.844 ± 0.049 vs 0.902 — from 9.6° on the
+//! lattice follows the measured rise from the dip within 0.06, a little below it. At 2.03° and
+//! 3.93° (0.49 ± 0.93, 0.54 ± 0.53) the tangential speed (≤ 0.0028 c) is below the kicks of
+//! the rough surfaces and single impacts give e_t from −1.5 to 2.3, so the judged rms over all
+//! eight angles (0 ± 0.18) and the angle of the minimum (2.03° ± 7.9°) are inconclusive. Here,
+//! unlike ext3d_oblique's ten-times-stiffer slab, the contact point rolls back at small angles
+//! (β from +0.63 at 9.6° to −0.49 at 60°). The spin ω R/|v| is 0.20–0.37 against the
+//! experiment's 0.17–0.39 (11°–60°, from ω × 2.5 mm / 3.9 m/s). e = 0.815 ± 0.014 against the
+//! experiment's ≈ 1: the slab keeps 18–33 % of the energy (deviation, reference data).
 //!
 //! **Reference data:** `reference-data/ext3d_experiment.json`.
 
@@ -343,6 +360,25 @@ impl Reproduction for Case {
         if n > 0 {
             out.values.insert("et_rms_kharaz".into(), (sum / n as f64 - se2 / n as f64).max(0.0).sqrt());
             out.values.insert("et_angles_compared".into(), n as f64);
+        }
+        // Shown, not judged: the same rms without the two near-normal angles, a subset chosen
+        // after the full runs showed their scatter (module docs, "Result").
+        let (mut sum9, mut se9, mut n9) = (0.0, 0.0, 0usize);
+        for q in et.points.iter().filter(|q| q.x >= 9.0) {
+            if let Some(&(_, y)) = KHARAZ_ET.iter().find(|(a, _)| (a - q.x).abs() < 1e-9) {
+                sum9 += (q.mean - y).powi(2);
+                se9 += q.se.unwrap_or(0.0).powi(2);
+                n9 += 1;
+            }
+        }
+        if n9 > 0 {
+            let v = (sum9 / n9 as f64 - se9 / n9 as f64).max(0.0).sqrt();
+            out.values.insert("et_rms_kharaz_from_9deg".into(), v);
+            out.notes.push(format!(
+                "not judged (a subset chosen after the runs): the noise-corrected rms against the experiment over the {n9} angles ≥ 9.6° is {v:.3} \
+                 (raw {:.3}); at 2° and 4° the tangential speed is below the surfaces' kicks",
+                (sum9 / n9 as f64).sqrt()
+            ));
         }
         if let Some(q) = et.points.iter().filter(|q| q.mean.is_finite()).min_by(|a, b| a.mean.total_cmp(&b.mean)) {
             out.values.insert("et_min_angle".into(), q.x);

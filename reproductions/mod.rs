@@ -124,6 +124,7 @@ pub const FULL_TIER_COMMITTED: &[&str] = &[
     "ext3d_modes",
     "ext3d_normal",
     "ext3d_oblique",
+    "ext3d_experiment",
     "sens_ch4",
     "sens_ch5",
     "size_ch4",

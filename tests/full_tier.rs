@@ -46,6 +46,7 @@ cases!(
     ext3d_modes,
     ext3d_normal,
     ext3d_oblique,
+    ext3d_experiment,
     sens_ch4,
     sens_ch5,
     size_ch4,

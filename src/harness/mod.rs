@@ -178,6 +178,13 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      Checked by `restitution verify-cache all --quick --sample 1` and `--full --sample 1`: every \
      case identical.",
     ),
+    (
+        "939eba60340a930b",
+        "before the sliver bonds of 2026-12-25: lattice::bond_slivers (used by no case), \
+     ModesLattice::RandomSphere's sliver_bonds (None, left out of the JSON: every key unchanged). \
+     Checked by `restitution verify-cache all --quick --sample 1` and `--full --sample 1`: every \
+     case identical.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).
