@@ -12,6 +12,9 @@
 //!   the kernel;
 //! * `fused, run register, ends in one word`: the kernel's loop with both ends' offsets read as
 //!   one 64-bit word per spring (one index load instead of two), checked bit for bit;
+//! * `fused, run register, k groups ahead`: the kernel's loop software-pipelined, the forces of
+//!   group b + k computed before group b is scattered (the same scatter order), checked bit for
+//!   bit at k = 2;
 //! * `bench's timing`: the pass as `restitution bench` times it (f zeroed before each pass).
 //!
 //! The parts run in interleaved rounds (median of 9), so the host's noise falls on all alike;
@@ -25,7 +28,8 @@
 //! a spring in every process. In quiet processes: the kernel 1.55–1.66 × the floor, compute
 //! alone 1.09–1.13 ×, the kernel's scatter alone 0.80–0.96 ×, the plain scatter alone
 //! 1.02–1.21 ×, fused with the plain scatter 1.81–1.85 ×, ends in one word within ±3 % of the
-//! kernel. In noisy processes the memory-bound parts rose to 2.2–2.7 × while the floor, which
+//! kernel, one to three groups ahead 1.2–1.5 × slower than the kernel (the ring of groups
+//! lives in memory). In noisy processes the memory-bound parts rose to 2.2–2.7 × while the floor, which
 //! touches no memory, did not move. The offset of f from q changed nothing beyond 5 %.
 
 #[cfg(target_arch = "x86_64")]
@@ -195,6 +199,66 @@ unsafe fn fused_run_packed(n: &Net, q: &[f64], f: &mut [f64]) {
     }
 }
 
+/// The forces g of springs b … b + 3 (the kernel's operations).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn group(n: &Net, qp: *const f64, b: usize) -> [__m128d; 4] {
+    unsafe {
+        let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k])));
+        let d02 = _mm256_set_m128d(d(2), d(0));
+        let d13 = _mm256_set_m128d(d(3), d(1));
+        let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
+        let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
+        let r = _mm256_sqrt_pd(r2);
+        let ka = _mm256_loadu_pd(n.ka.as_ptr().add(b));
+        let l0 = _mm256_loadu_pd(n.rest.as_ptr().add(b));
+        let s = _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)));
+        let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
+        let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
+        [
+            _mm256_castpd256_pd128(g02),
+            _mm256_castpd256_pd128(g13),
+            _mm256_extractf128_pd::<1>(g02),
+            _mm256_extractf128_pd::<1>(g13),
+        ]
+    }
+}
+
+/// The kernel's loop software-pipelined by `AHEAD` groups (at most 3): the forces of group
+/// b + AHEAD are computed before group b is scattered (the scatter's order, hence the bits,
+/// unchanged).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn fused_run_ahead<const AHEAD: usize>(n: &Net, q: &[f64], f: &mut [f64]) {
+    let groups = n.i2.len() / 4;
+    let (qp, fp) = (q.as_ptr(), f.as_mut_ptr());
+    let mut cur = 0usize;
+    unsafe {
+        let mut acc = _mm_loadu_pd(fp);
+        let mut ring: [[__m128d; 4]; 4] = [[_mm_setzero_pd(); 4]; 4];
+        for k in 0..AHEAD.min(groups) {
+            ring[k % 4] = group(n, qp, 4 * k);
+        }
+        for gi in 0..groups {
+            let gs = ring[gi % 4];
+            if gi + AHEAD < groups {
+                ring[(gi + AHEAD) % 4] = group(n, qp, 4 * (gi + AHEAD));
+            }
+            for (k, gv) in gs.into_iter().enumerate() {
+                let (i, j) = (n.i2[4 * gi + k], n.j2[4 * gi + k]);
+                if i != cur {
+                    _mm_storeu_pd(fp.add(cur), acc);
+                    cur = i;
+                    acc = _mm_loadu_pd(fp.add(i));
+                }
+                acc = _mm_add_pd(acc, gv);
+                _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
+            }
+        }
+        _mm_storeu_pd(fp.add(cur), acc);
+    }
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -243,6 +307,10 @@ fn main() {
     // SAFETY: as above.
     unsafe { fused_run_packed(&net, q, &mut fc) };
     let same_packed = fa.iter().zip(&fc).all(|(a, b)| a.to_bits() == b.to_bits());
+    let mut fd = vec![0.0; n2];
+    // SAFETY: as above.
+    unsafe { fused_run_ahead::<2>(&net, q, &mut fd) };
+    let same_ahead = fa.iter().zip(&fd).all(|(a, b)| a.to_bits() == b.to_bits());
     let mut g = vec![0.0; 2 * m];
     let mut f = vec![0.0; n2];
     let mut bench_springs = sim.model.springs.clone();
@@ -267,6 +335,18 @@ fn main() {
         (
             "fused, run register, ends in one word",
             Box::new(|f: &mut [f64], _: &mut [f64]| unsafe { fused_run_packed(&net, q, f) }),
+        ),
+        (
+            "fused, run register, 1 group ahead",
+            Box::new(|f: &mut [f64], _: &mut [f64]| unsafe { fused_run_ahead::<1>(&net, q, f) }),
+        ),
+        (
+            "fused, run register, 2 groups ahead",
+            Box::new(|f: &mut [f64], _: &mut [f64]| unsafe { fused_run_ahead::<2>(&net, q, f) }),
+        ),
+        (
+            "fused, run register, 3 groups ahead",
+            Box::new(|f: &mut [f64], _: &mut [f64]| unsafe { fused_run_ahead::<3>(&net, q, f) }),
         ),
         (
             "bench's timing (f zeroed, then the pass)",
@@ -299,7 +379,7 @@ fn main() {
     for (label, ns) in rows {
         println!("{:<46} {:>9.3} {:>8.3}", label, ns, ns / floor);
     }
-    println!("bit-identical to the kernel: fused plain scatter {same}, ends in one word {same_packed}");
+    println!("bit-identical to the kernel: fused plain scatter {same}, ends in one word {same_packed}, 2 groups ahead {same_ahead}");
     // The kernel against the offset of the force array from the positions, modulo 4 KiB (a
     // load of q whose address matches an earlier store to f in its low 12 bits waits on it:
     // 4K aliasing). Both arrays are placed in one page-aligned buffer each.
