@@ -49,33 +49,44 @@ struct Net {
     rest: Vec<f64>,
 }
 
+/// The forces g of springs b … b + 3 (the kernel's operations), as `[__m128d; 4]`; a macro so
+/// that it is inlined into each `#[target_feature]` caller (a call would pass the registers
+/// through memory).
+macro_rules! group {
+    ($n:expr, $qp:expr, $b:expr) => {{
+        let (n, qp, b): (&Net, *const f64, usize) = ($n, $qp, $b);
+        let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k])));
+        let d02 = _mm256_set_m128d(d(2), d(0));
+        let d13 = _mm256_set_m128d(d(3), d(1));
+        let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
+        let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
+        let r = _mm256_sqrt_pd(r2);
+        let ka = _mm256_loadu_pd(n.ka.as_ptr().add(b));
+        let l0 = _mm256_loadu_pd(n.rest.as_ptr().add(b));
+        let s = _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)));
+        let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
+        let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
+        [
+            _mm256_castpd256_pd128(g02),
+            _mm256_castpd256_pd128(g13),
+            _mm256_extractf128_pd::<1>(g02),
+            _mm256_extractf128_pd::<1>(g13),
+        ]
+    }};
+}
+
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn compute(n: &Net, q: &[f64], g: &mut [f64]) {
-    let m4 = n.i2.len() / 4 * 4;
     let qp = q.as_ptr();
-    let mut b = 0;
-    while b < m4 {
+    for b in (0..n.i2.len() / 4 * 4).step_by(4) {
+        // Stored as g0 g1 g2 g3, two values each.
         unsafe {
-            let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k])));
-            let d02 = _mm256_set_m128d(d(2), d(0));
-            let d13 = _mm256_set_m128d(d(3), d(1));
-            let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
-            let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
-            let r = _mm256_sqrt_pd(r2);
-            let ka = _mm256_loadu_pd(n.ka.as_ptr().add(b));
-            let l0 = _mm256_loadu_pd(n.rest.as_ptr().add(b));
-            let s = _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)));
-            let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
-            let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
-            // Stored as g0 g1 g2 g3, two values each.
-            let gp = g.as_mut_ptr().add(2 * b);
-            _mm_storeu_pd(gp, _mm256_castpd256_pd128(g02));
-            _mm_storeu_pd(gp.add(2), _mm256_castpd256_pd128(g13));
-            _mm_storeu_pd(gp.add(4), _mm256_extractf128_pd::<1>(g02));
-            _mm_storeu_pd(gp.add(6), _mm256_extractf128_pd::<1>(g13));
+            let gs = group!(n, qp, b);
+            for (k, gv) in gs.into_iter().enumerate() {
+                _mm_storeu_pd(g.as_mut_ptr().add(2 * (b + k)), gv);
+            }
         }
-        b += 4;
     }
 }
 
@@ -120,39 +131,19 @@ unsafe fn scatter_plain(n: &Net, g: &[f64], f: &mut [f64]) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn fused_plain(n: &Net, q: &[f64], f: &mut [f64]) {
-    let m4 = n.i2.len() / 4 * 4;
     let (qp, fp) = (q.as_ptr(), f.as_mut_ptr());
-    let mut b = 0;
-    while b < m4 {
+    for b in (0..n.i2.len() / 4 * 4).step_by(4) {
         unsafe {
-            let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k])));
-            let d02 = _mm256_set_m128d(d(2), d(0));
-            let d13 = _mm256_set_m128d(d(3), d(1));
-            let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
-            let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
-            let r = _mm256_sqrt_pd(r2);
-            let ka = _mm256_loadu_pd(n.ka.as_ptr().add(b));
-            let l0 = _mm256_loadu_pd(n.rest.as_ptr().add(b));
-            let s = _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)));
-            let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
-            let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
-            let gs = [
-                _mm256_castpd256_pd128(g02),
-                _mm256_castpd256_pd128(g13),
-                _mm256_extractf128_pd::<1>(g02),
-                _mm256_extractf128_pd::<1>(g13),
-            ];
+            let gs = group!(n, qp, b);
             for (k, gv) in gs.into_iter().enumerate() {
                 let (i, j) = (n.i2[b + k], n.j2[b + k]);
                 _mm_storeu_pd(fp.add(i), _mm_add_pd(_mm_loadu_pd(fp.add(i)), gv));
                 _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
             }
         }
-        b += 4;
     }
 }
 
-/// The kernel's loop (run register) with both ends' offsets read as one 64-bit word.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn fused_run_packed(n: &Net, q: &[f64], f: &mut [f64]) {
@@ -199,31 +190,6 @@ unsafe fn fused_run_packed(n: &Net, q: &[f64], f: &mut [f64]) {
     }
 }
 
-/// The forces g of springs b … b + 3 (the kernel's operations).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-unsafe fn group(n: &Net, qp: *const f64, b: usize) -> [__m128d; 4] {
-    unsafe {
-        let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k])));
-        let d02 = _mm256_set_m128d(d(2), d(0));
-        let d13 = _mm256_set_m128d(d(3), d(1));
-        let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
-        let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
-        let r = _mm256_sqrt_pd(r2);
-        let ka = _mm256_loadu_pd(n.ka.as_ptr().add(b));
-        let l0 = _mm256_loadu_pd(n.rest.as_ptr().add(b));
-        let s = _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)));
-        let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
-        let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
-        [
-            _mm256_castpd256_pd128(g02),
-            _mm256_castpd256_pd128(g13),
-            _mm256_extractf128_pd::<1>(g02),
-            _mm256_extractf128_pd::<1>(g13),
-        ]
-    }
-}
-
 /// The kernel's loop software-pipelined by `AHEAD` groups (at most 3): the forces of group
 /// b + AHEAD are computed before group b is scattered (the scatter's order, hence the bits,
 /// unchanged).
@@ -237,12 +203,12 @@ unsafe fn fused_run_ahead<const AHEAD: usize>(n: &Net, q: &[f64], f: &mut [f64])
         let mut acc = _mm_loadu_pd(fp);
         let mut ring: [[__m128d; 4]; 4] = [[_mm_setzero_pd(); 4]; 4];
         for k in 0..AHEAD.min(groups) {
-            ring[k % 4] = group(n, qp, 4 * k);
+            ring[k % 4] = group!(n, qp, 4 * k);
         }
         for gi in 0..groups {
             let gs = ring[gi % 4];
             if gi + AHEAD < groups {
-                ring[(gi + AHEAD) % 4] = group(n, qp, 4 * (gi + AHEAD));
+                ring[(gi + AHEAD) % 4] = group!(n, qp, 4 * (gi + AHEAD));
             }
             for (k, gv) in gs.into_iter().enumerate() {
                 let (i, j) = (n.i2[4 * gi + k], n.j2[4 * gi + k]);
