@@ -55,7 +55,12 @@ struct Net {
 macro_rules! group {
     ($n:expr, $qp:expr, $b:expr) => {{
         let (n, qp, b): (&Net, *const f64, usize) = ($n, $qp, $b);
-        let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k])));
+        group!(diff |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k]))); n, b)
+    }};
+    // With the position differences of springs b + k given by `$d`.
+    (diff $d:expr; $n:expr, $b:expr) => {{
+        let (n, b): (&Net, usize) = ($n, $b);
+        let d = $d;
         let d02 = _mm256_set_m128d(d(2), d(0));
         let d13 = _mm256_set_m128d(d(3), d(1));
         let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
@@ -157,23 +162,7 @@ unsafe fn fused_run_packed(n: &Net, q: &[f64], f: &mut [f64]) {
             let w: [u64; 4] = std::array::from_fn(|k| *n.ij.get_unchecked(b + k));
             let ix = |k: usize| (w[k] & 0xffff_ffff) as usize;
             let jx = |k: usize| (w[k] >> 32) as usize;
-            let d = |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(jx(k))), _mm_loadu_pd(qp.add(ix(k))));
-            let d02 = _mm256_set_m128d(d(2), d(0));
-            let d13 = _mm256_set_m128d(d(3), d(1));
-            let (s02, s13) = (_mm256_mul_pd(d02, d02), _mm256_mul_pd(d13, d13));
-            let r2 = _mm256_add_pd(_mm256_unpacklo_pd(s02, s13), _mm256_unpackhi_pd(s02, s13));
-            let r = _mm256_sqrt_pd(r2);
-            let ka = _mm256_loadu_pd(n.ka.as_ptr().add(b));
-            let l0 = _mm256_loadu_pd(n.rest.as_ptr().add(b));
-            let s = _mm256_mul_pd(ka, _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(l0, r)));
-            let g02 = _mm256_mul_pd(_mm256_unpacklo_pd(s, s), d02);
-            let g13 = _mm256_mul_pd(_mm256_unpackhi_pd(s, s), d13);
-            let gs = [
-                _mm256_castpd256_pd128(g02),
-                _mm256_castpd256_pd128(g13),
-                _mm256_extractf128_pd::<1>(g02),
-                _mm256_extractf128_pd::<1>(g13),
-            ];
+            let gs = group!(diff |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(jx(k))), _mm_loadu_pd(qp.add(ix(k)))); n, b);
             for (k, gv) in gs.into_iter().enumerate() {
                 let (i, j) = (ix(k), jx(k));
                 if i != cur {
