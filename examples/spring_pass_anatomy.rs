@@ -12,6 +12,8 @@
 //!   the kernel;
 //! * `fused, run register, ends in one word`: the kernel's loop with both ends' offsets read as
 //!   one 64-bit word per spring (one index load instead of two), checked bit for bit;
+//! * `fused, run register, two groups per iteration`: both groups' forces computed, then both
+//!   scattered, checked bit for bit;
 //! * `fused, run register, k groups ahead`: the kernel's loop software-pipelined, the forces of
 //!   group b + k computed before group b is scattered (the same scatter order), checked bit for
 //!   bit at k = 2;
@@ -24,13 +26,14 @@
 //! `cargo run --release --example spring_pass_anatomy -- [PASSES]` (default 20 000). Only on
 //! x86-64 with AVX. Measurement only: nothing here is used by the simulator.
 //!
-//! Measured 2026-12-25 (AMD EPYC, 2 vCPUs, `-- 10000`, five processes): the floor was 0.95–1.00 ns
-//! a spring in every process. In quiet processes: the kernel 1.55–1.66 × the floor, compute
-//! alone 1.09–1.13 ×, the kernel's scatter alone 0.80–0.96 ×, the plain scatter alone
-//! 1.02–1.21 ×, fused with the plain scatter 1.81–1.85 ×, ends in one word within ±3 % of the
-//! kernel, one to three groups ahead 1.2–1.5 × slower than the kernel (the ring of groups
-//! lives in memory). In noisy processes the memory-bound parts rose to 2.2–2.7 × while the floor, which
-//! touches no memory, did not move. The offset of f from q changed nothing beyond 5 %.
+//! Measured 2026-12-25 (AMD EPYC, 2 vCPUs, `-- 10000`, seven processes, every index read
+//! unchecked): the floor was 0.93–1.01 ns a spring in every process. In the quiet ones: the
+//! kernel 1.62–1.75 × the floor, compute alone 1.11–1.37 ×, the kernel's scatter alone
+//! 0.79–0.85 ×, the plain scatter alone 1.06–1.13 ×, fused with the plain scatter within 5 % of
+//! the kernel, ends in one word within 7 %, two groups per iteration or one to three groups
+//! ahead 1–15 % slower. In the noisy ones every memory-bound part rose to 2.2–2.7 × while the
+//! floor, which touches no memory, did not move. The offset of f from q changed nothing
+//! beyond 5 %.
 
 #[cfg(target_arch = "x86_64")]
 use std::arch::x86_64::*;
@@ -49,13 +52,29 @@ struct Net {
     rest: Vec<f64>,
 }
 
+/// The kernel's scatter of one spring's force `gv` (ends `i`, `j`): the first end's force
+/// kept in `acc` over its run of springs (stored, and the next run's loaded, where `i` changes),
+/// the second end's updated in memory.
+macro_rules! scatter {
+    ($fp:expr, $cur:ident, $acc:ident, $i:expr, $j:expr, $gv:expr) => {{
+        let (i, j, gv) = ($i, $j, $gv);
+        if i != $cur {
+            _mm_storeu_pd($fp.add($cur), $acc);
+            $cur = i;
+            $acc = _mm_loadu_pd($fp.add(i));
+        }
+        $acc = _mm_add_pd($acc, gv);
+        _mm_storeu_pd($fp.add(j), _mm_sub_pd(_mm_loadu_pd($fp.add(j)), gv));
+    }};
+}
+
 /// The forces g of springs b … b + 3 (the kernel's operations), as `[__m128d; 4]`; a macro so
 /// that it is inlined into each `#[target_feature]` caller (a call would pass the registers
 /// through memory).
 macro_rules! group {
     ($n:expr, $qp:expr, $b:expr) => {{
         let (n, qp, b): (&Net, *const f64, usize) = ($n, $qp, $b);
-        group!(diff |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(n.j2[b + k])), _mm_loadu_pd(qp.add(n.i2[b + k]))); n, b)
+        group!(diff |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(*n.j2.get_unchecked(b + k))), _mm_loadu_pd(qp.add(*n.i2.get_unchecked(b + k)))); n, b)
     }};
     // With the position differences of springs b + k given by `$d`.
     (diff $d:expr; $n:expr, $b:expr) => {{
@@ -104,15 +123,9 @@ unsafe fn scatter_run(n: &Net, g: &[f64], f: &mut [f64]) {
     unsafe {
         let mut acc = _mm_loadu_pd(fp);
         for b in 0..m4 {
-            let (i, j) = (n.i2[b], n.j2[b]);
+            let (i, j) = (*n.i2.get_unchecked(b), *n.j2.get_unchecked(b));
             let gv = _mm_loadu_pd(g.as_ptr().add(2 * b));
-            if i != cur {
-                _mm_storeu_pd(fp.add(cur), acc);
-                cur = i;
-                acc = _mm_loadu_pd(fp.add(i));
-            }
-            acc = _mm_add_pd(acc, gv);
-            _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
+            scatter!(fp, cur, acc, i, j, gv);
         }
         _mm_storeu_pd(fp.add(cur), acc);
     }
@@ -125,7 +138,7 @@ unsafe fn scatter_plain(n: &Net, g: &[f64], f: &mut [f64]) {
     let fp = f.as_mut_ptr();
     unsafe {
         for b in 0..m4 {
-            let (i, j) = (n.i2[b], n.j2[b]);
+            let (i, j) = (*n.i2.get_unchecked(b), *n.j2.get_unchecked(b));
             let gv = _mm_loadu_pd(g.as_ptr().add(2 * b));
             _mm_storeu_pd(fp.add(i), _mm_add_pd(_mm_loadu_pd(fp.add(i)), gv));
             _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
@@ -141,7 +154,7 @@ unsafe fn fused_plain(n: &Net, q: &[f64], f: &mut [f64]) {
         unsafe {
             let gs = group!(n, qp, b);
             for (k, gv) in gs.into_iter().enumerate() {
-                let (i, j) = (n.i2[b + k], n.j2[b + k]);
+                let (i, j) = (*n.i2.get_unchecked(b + k), *n.j2.get_unchecked(b + k));
                 _mm_storeu_pd(fp.add(i), _mm_add_pd(_mm_loadu_pd(fp.add(i)), gv));
                 _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
             }
@@ -165,13 +178,7 @@ unsafe fn fused_run_packed(n: &Net, q: &[f64], f: &mut [f64]) {
             let gs = group!(diff |k: usize| _mm_sub_pd(_mm_loadu_pd(qp.add(jx(k))), _mm_loadu_pd(qp.add(ix(k)))); n, b);
             for (k, gv) in gs.into_iter().enumerate() {
                 let (i, j) = (ix(k), jx(k));
-                if i != cur {
-                    _mm_storeu_pd(fp.add(cur), acc);
-                    cur = i;
-                    acc = _mm_loadu_pd(fp.add(i));
-                }
-                acc = _mm_add_pd(acc, gv);
-                _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
+                scatter!(fp, cur, acc, i, j, gv);
             }
             b += 4;
         }
@@ -200,15 +207,36 @@ unsafe fn fused_run_ahead<const AHEAD: usize>(n: &Net, q: &[f64], f: &mut [f64])
                 ring[(gi + AHEAD) % 4] = group!(n, qp, 4 * (gi + AHEAD));
             }
             for (k, gv) in gs.into_iter().enumerate() {
-                let (i, j) = (n.i2[4 * gi + k], n.j2[4 * gi + k]);
-                if i != cur {
-                    _mm_storeu_pd(fp.add(cur), acc);
-                    cur = i;
-                    acc = _mm_loadu_pd(fp.add(i));
-                }
-                acc = _mm_add_pd(acc, gv);
-                _mm_storeu_pd(fp.add(j), _mm_sub_pd(_mm_loadu_pd(fp.add(j)), gv));
+                let (i, j) = (*n.i2.get_unchecked(4 * gi + k), *n.j2.get_unchecked(4 * gi + k));
+                scatter!(fp, cur, acc, i, j, gv);
             }
+        }
+        _mm_storeu_pd(fp.add(cur), acc);
+    }
+}
+
+/// The kernel's loop unrolled by two groups: both groups' forces computed, then both
+/// scattered in order (the same scatter order, hence the same bits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn fused_run_pairs(n: &Net, q: &[f64], f: &mut [f64]) {
+    let groups = n.i2.len() / 4;
+    let (qp, fp) = (q.as_ptr(), f.as_mut_ptr());
+    let mut cur = 0usize;
+    unsafe {
+        let mut acc = _mm_loadu_pd(fp);
+        let mut gi = 0;
+        while gi < groups {
+            let two = gi + 1 < groups;
+            let ga = group!(n, qp, 4 * gi);
+            let gb = if two { group!(n, qp, 4 * gi + 4) } else { ga };
+            let count = if two { 8 } else { 4 };
+            for k in 0..count {
+                let gv = if k < 4 { ga[k] } else { gb[k - 4] };
+                let (i, j) = (*n.i2.get_unchecked(4 * gi + k), *n.j2.get_unchecked(4 * gi + k));
+                scatter!(fp, cur, acc, i, j, gv);
+            }
+            gi += 2;
         }
         _mm_storeu_pd(fp.add(cur), acc);
     }
@@ -266,6 +294,10 @@ fn main() {
     // SAFETY: as above.
     unsafe { fused_run_ahead::<2>(&net, q, &mut fd) };
     let same_ahead = fa.iter().zip(&fd).all(|(a, b)| a.to_bits() == b.to_bits());
+    let mut fe = vec![0.0; n2];
+    // SAFETY: as above.
+    unsafe { fused_run_pairs(&net, q, &mut fe) };
+    let same_pairs = fa.iter().zip(&fe).all(|(a, b)| a.to_bits() == b.to_bits());
     let mut g = vec![0.0; 2 * m];
     let mut f = vec![0.0; n2];
     let mut bench_springs = sim.model.springs.clone();
@@ -290,6 +322,10 @@ fn main() {
         (
             "fused, run register, ends in one word",
             Box::new(|f: &mut [f64], _: &mut [f64]| unsafe { fused_run_packed(&net, q, f) }),
+        ),
+        (
+            "fused, run register, two groups per iteration",
+            Box::new(|f: &mut [f64], _: &mut [f64]| unsafe { fused_run_pairs(&net, q, f) }),
         ),
         (
             "fused, run register, 1 group ahead",
@@ -334,7 +370,7 @@ fn main() {
     for (label, ns) in rows {
         println!("{:<46} {:>9.3} {:>8.3}", label, ns, ns / floor);
     }
-    println!("bit-identical to the kernel: fused plain scatter {same}, ends in one word {same_packed}, 2 groups ahead {same_ahead}");
+    println!("bit-identical to the kernel: fused plain scatter {same}, ends in one word {same_packed}, 2 groups ahead {same_ahead}, two groups per iteration {same_pairs}");
     // The kernel against the offset of the force array from the positions, modulo 4 KiB (a
     // load of q whose address matches an earlier store to f in its low 12 bits waits on it:
     // 4K aliasing). Both arrays are placed in one page-aligned buffer each.
