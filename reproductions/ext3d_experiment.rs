@@ -86,7 +86,8 @@
 
 use std::collections::BTreeMap;
 
-use super::shared::ch4::contact_span;
+use super::shared::ch4::contact_margin;
+use crate::harness::bootstrap::noise_corrected;
 use crate::harness::jobs::SphereObliqueJob;
 use crate::harness::{
     Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
@@ -237,6 +238,22 @@ fn run(p: &Plan, angle: f64, sample: usize, dt: f64, slab: [f64; 3], label: Stri
     RunSpec { label, coords, job: Job::SphereOblique(job) }
 }
 
+/// The rms of (mean e_t − experiment) over the angles of `et` from `from_deg` on that the
+/// experiment has ([`KHARAZ_ET`]): (noise-corrected, `bootstrap::noise_corrected`; raw; how
+/// many angles), or `None` if none.
+fn rms_against_kharaz(et: &Series, from_deg: f64) -> Option<(f64, f64, usize)> {
+    let (mut sum, mut se, mut n) = (0.0, vec![], 0usize);
+    for q in et.points.iter().filter(|q| q.x >= from_deg) {
+        if let Some(&(_, y)) = KHARAZ_ET.iter().find(|(a, _)| (a - q.x).abs() < 1e-9) {
+            sum += (q.mean - y).powi(2);
+            se.extend(q.se);
+            n += 1;
+        }
+    }
+    let raw = (n > 0).then(|| (sum / n as f64).sqrt())?;
+    Some((noise_corrected(raw, &se), raw, n))
+}
+
 /// e_t = v_x'/v_x of the centre of mass.
 fn e_t(r: &RunResult) -> Option<f64> {
     Some(r.get("vx_after")? / r.get("vx_before")?)
@@ -309,13 +326,7 @@ impl Reproduction for Case {
 
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
-        let half = 0.5 * p.slab[0];
-        let margin = runs
-            .iter()
-            .filter_map(contact_span)
-            .map(|(a, b)| half - a.abs().max(b.abs()))
-            .fold(f64::INFINITY, f64::min);
-        if margin.is_finite() {
+        if let Some(margin) = contact_margin(runs, 0.5 * p.slab[0]) {
             out.values.insert("contact_margin".into(), margin);
         }
         let base = main
@@ -349,35 +360,17 @@ impl Reproduction for Case {
             }
         }
         // Against the experiment, at the angles both have.
-        let (mut sum, mut se2, mut n) = (0.0, 0.0, 0usize);
-        for q in &et.points {
-            if let Some(&(_, y)) = KHARAZ_ET.iter().find(|(a, _)| (a - q.x).abs() < 1e-9) {
-                sum += (q.mean - y).powi(2);
-                se2 += q.se.unwrap_or(0.0).powi(2);
-                n += 1;
-            }
-        }
-        if n > 0 {
-            out.values.insert("et_rms_kharaz".into(), (sum / n as f64 - se2 / n as f64).max(0.0).sqrt());
+        if let Some((v, _, n)) = rms_against_kharaz(&et, 0.0) {
+            out.values.insert("et_rms_kharaz".into(), v);
             out.values.insert("et_angles_compared".into(), n as f64);
         }
         // Shown, not judged: the same rms without the two near-normal angles, a subset chosen
         // after the full runs showed their scatter (module docs, "Result").
-        let (mut sum9, mut se9, mut n9) = (0.0, 0.0, 0usize);
-        for q in et.points.iter().filter(|q| q.x >= 9.0) {
-            if let Some(&(_, y)) = KHARAZ_ET.iter().find(|(a, _)| (a - q.x).abs() < 1e-9) {
-                sum9 += (q.mean - y).powi(2);
-                se9 += q.se.unwrap_or(0.0).powi(2);
-                n9 += 1;
-            }
-        }
-        if n9 > 0 {
-            let v = (sum9 / n9 as f64 - se9 / n9 as f64).max(0.0).sqrt();
+        if let Some((v, raw, n)) = rms_against_kharaz(&et, 9.0) {
             out.values.insert("et_rms_kharaz_from_9deg".into(), v);
             out.notes.push(format!(
-                "not judged (a subset chosen after the runs): the noise-corrected rms against the experiment over the {n9} angles ≥ 9.6° is {v:.3} \
-                 (raw {:.3}); at 2° and 4° the tangential speed is below the surfaces' kicks",
-                (sum9 / n9 as f64).sqrt()
+                "not judged (a subset chosen after the runs): the noise-corrected rms against the experiment over the {n} angles ≥ 9.6° is {v:.3} \
+                 (raw {raw:.3}); at 2° and 4° the tangential speed is below the surfaces' kicks"
             ));
         }
         if let Some(q) = et.points.iter().filter(|q| q.mean.is_finite()).min_by(|a, b| a.mean.total_cmp(&b.mean)) {

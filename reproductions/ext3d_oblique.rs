@@ -59,7 +59,8 @@
 
 use std::collections::BTreeMap;
 
-use super::shared::ch4::{contact_span, slope_mu0, tans, E_RANGE};
+use super::shared::ch4::{contact_margin, slope_mu0, tans, E_RANGE};
+use crate::harness::bootstrap::noise_corrected;
 use crate::harness::jobs::SphereObliqueJob;
 use crate::harness::{
     Curve, Fidelity, HarnessError, Job, Outcome, PlotSpec, Reproduction, RunConfig, RunResult, RunSpec, Series,
@@ -200,13 +201,7 @@ impl Reproduction for Case {
 
         let worst = runs.iter().filter_map(|r| r.get("energy_error")).fold(0.0, f64::max);
         out.values.insert("energy_error".into(), worst);
-        let half = 0.5 * p.slab[0];
-        let margin = runs
-            .iter()
-            .filter_map(contact_span)
-            .map(|(a, b)| half - a.abs().max(b.abs()))
-            .fold(f64::INFINITY, f64::min);
-        if margin.is_finite() {
+        if let Some(margin) = contact_margin(runs, 0.5 * p.slab[0]) {
             out.values.insert("contact_margin".into(), margin);
         }
         // Step convergence on one run.
@@ -279,18 +274,17 @@ impl Reproduction for Case {
         // MawParams::new checks μ > 0 and e; a rejected set is noted below, not clamped.
         match MawParams::new(mu0, e, eta, k, 1.0) {
             Ok(maw) => {
-                let (mut sum, mut n, mut se2) = (0.0, 0usize, 0.0);
+                let (mut sum, mut n, mut se) = (0.0, 0usize, vec![]);
                 for q in &beta.points {
                     let Ok(m) = maw.beta(q.x) else { continue };
                     if m.regime == MawRegime::GrossSlip {
                         sum += (q.mean - m.beta).powi(2);
-                        se2 += q.se.unwrap_or(0.0).powi(2);
+                        se.extend(q.se);
                         n += 1;
                     }
                 }
                 if n > 0 {
-                    let v = sum / n as f64 - se2 / n as f64;
-                    out.values.insert("maw3d_rms_gross_slip".into(), v.max(0.0).sqrt());
+                    out.values.insert("maw3d_rms_gross_slip".into(), noise_corrected((sum / n as f64).sqrt(), &se));
                     out.values.insert("maw3d_gross_slip_angles".into(), n as f64);
                 } else {
                     out.notes.push("no angle in Maw's gross-slip regime".into());

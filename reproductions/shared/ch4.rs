@@ -370,6 +370,12 @@ pub fn contact_x_max(runs: &[RunResult]) -> f64 {
     runs.iter().filter_map(contact_span).map(|(a, b)| a.abs().max(b.abs())).fold(0.0, f64::max)
 }
 
+/// The smallest distance from the body's centre at first or last contact to the wall's fixed
+/// x ends at ±`half` ([`contact_x_max`]), or `None` if no run has a contact window.
+pub fn contact_margin(runs: &[RunResult], half: f64) -> Option<f64> {
+    runs.iter().any(|r| contact_span(r).is_some()).then(|| half - contact_x_max(runs))
+}
+
 /// Labels and reasons of the failed runs.
 pub fn failures(runs: &[RunResult]) -> Vec<String> {
     runs.iter().filter_map(|r| r.result.as_ref().err().map(|e| format!("{}: {e}", r.spec.label))).collect()
