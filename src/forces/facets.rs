@@ -101,6 +101,8 @@ pub struct FacetContact {
     normals: Vec<[f64; 3]>,
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
+    /// The next free slot of each cell while binning.
+    cell_fill: Vec<u32>,
 }
 
 type V3 = [f64; 3];
@@ -262,6 +264,7 @@ impl FacetContact {
             normals: vec![],
             cell_start: vec![],
             cell_items: vec![],
+            cell_fill: vec![],
         })
     }
 
@@ -338,14 +341,15 @@ impl FacetContact {
         }
         self.cell_items.clear();
         self.cell_items.resize(self.cell_start[nx * nz] as usize, 0);
-        let mut fill: Vec<u32> = self.cell_start[..nx * nz].to_vec();
+        self.cell_fill.clear();
+        self.cell_fill.extend_from_slice(&self.cell_start[..nx * nz]);
         for (t, fc) in self.facets.iter().enumerate() {
             let (i0, i1, k0, k1) = span(fc);
             for k in k0..=k1 {
                 for i in i0..=i1 {
                     let c = k * nx + i;
-                    self.cell_items[fill[c] as usize] = t as u32;
-                    fill[c] += 1;
+                    self.cell_items[self.cell_fill[c] as usize] = t as u32;
+                    self.cell_fill[c] += 1;
                 }
             }
         }
@@ -356,7 +360,7 @@ impl FacetContact {
                 continue;
             }
             let c = cz(p[2]) * nx + cx(p[0]);
-            let mut best: Option<(f64, u32, [f64; 3], Feature)> = None;
+            let mut best: Option<(f64, u32, [f64; 3], Feature, V3)> = None;
             for &t in &self.cell_items[self.cell_start[c] as usize..self.cell_start[c + 1] as usize] {
                 let [a, b, cc] = self.facets[t as usize].map(|v| point(q, v));
                 let (w, feat) = closest_on_triangle(p, a, b, cc);
@@ -367,15 +371,12 @@ impl FacetContact {
                 ];
                 let d = sub(p, x);
                 let d2 = dot(d, d);
-                if d2 <= l_th2 && best.is_none_or(|(bd, bt, _, _)| d2 < bd || (d2 == bd && t < bt)) {
-                    best = Some((d2, t, w, feat));
+                if d2 <= l_th2 && best.is_none_or(|(bd, bt, ..)| d2 < bd || (d2 == bd && t < bt)) {
+                    best = Some((d2, t, w, feat, d));
                 }
             }
-            let Some((d2, t, w, feat)) = best else { continue };
+            let Some((d2, t, w, feat, d)) = best else { continue };
             let fc = self.facets[t as usize];
-            let corners = fc.map(|v| point(q, v));
-            let x: V3 = std::array::from_fn(|k| w[0] * corners[0][k] + w[1] * corners[1][k] + w[2] * corners[2][k]);
-            let d = sub(p, x);
             let penetration = || Fault::FacetPenetration { point: pi as usize, facet: fc.map(|v| v as usize) };
             if d2 == 0.0 {
                 return Err(penetration());

@@ -185,6 +185,13 @@ pub const EQUIVALENT_SIM_HASHES: &[(&str, &str)] = &[
      Checked by `restitution verify-cache all --quick --sample 1` and `--full --sample 1`: every \
      case identical.",
     ),
+    (
+        "acce6e4fa2f154a2",
+        "before the facet contact's scratch of 2026-12-25: FacetContact keeps its binning cursor \
+     between calls instead of allocating it per call, and keeps the nearest triangle's offset \
+     p − q instead of recomputing it (the same operations). Checked by `restitution verify-cache \
+     all --quick --sample 1` and `--full --sample 1`: every case identical.",
+    ),
 ];
 
 /// The rustc that built this binary (for the provenance footer).
