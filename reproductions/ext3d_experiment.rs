@@ -373,7 +373,9 @@ impl Reproduction for Case {
                  (raw {raw:.3}); at 2° and 4° the tangential speed is below the surfaces' kicks"
             ));
         }
-        if let Some(q) = et.points.iter().filter(|q| q.mean.is_finite()).min_by(|a, b| a.mean.total_cmp(&b.mean)) {
+        // A minimum among fewer than three angles is only the lower of two points (quick).
+        let finite = || et.points.iter().filter(|q| q.mean.is_finite());
+        if let Some(q) = finite().min_by(|a, b| a.mean.total_cmp(&b.mean)).filter(|_| finite().count() >= 3) {
             out.values.insert("et_min_angle".into(), q.x);
             out.values.insert("et_min".into(), q.mean);
         }
